@@ -21,7 +21,7 @@ int priority(grid::BoundaryKind k) {
 }  // namespace
 
 PressureCondition default_pressure_condition(grid::BoundaryKind kind) {
-  return kind == grid::BoundaryKind::FarField ? PressureCondition::Dirichlet
+  return kind == grid::BoundaryKind::FarField ? PressureCondition::Freestream
                                               : PressureCondition::Neumann;
 }
 
@@ -66,6 +66,16 @@ BoundaryMap::BoundaryMap(const grid::Block& block, const Geometry& geometry,
         bp.inward = hi ? -1 : 1;
         Eigen::Vector3d nrm(geometry.b(d, 0)[q], geometry.b(d, 1)[q], geometry.b(d, 2)[q]);
         bp.normal = -static_cast<double>(bp.inward) * nrm.normalized();
+        if (bc.kind == grid::BoundaryKind::Outflow) {
+          bp.extrapolated = true;
+        } else if (bc.kind == grid::BoundaryKind::FarField) {
+          const Eigen::Vector3d u_inf =
+              bc.velocity ? bc.velocity(geometry.point(q), 0.0) : Eigen::Vector3d::Zero();
+          bp.extrapolated = !(u_inf.dot(bp.normal) < 0.0);
+        }
+        bp.pressure = bc.pressure_condition;
+        if (bp.pressure == PressureCondition::Freestream)
+          bp.pressure = bp.extrapolated ? PressureCondition::Dirichlet : PressureCondition::Neumann;
         if (point_of_[q] >= 0) {
           points_[static_cast<std::size_t>(point_of_[q])] = bp;
         } else {
@@ -92,10 +102,33 @@ BoundaryMap::BoundaryMap(const grid::Block& block, const Geometry& geometry,
   }
 }
 
+std::array<double, 2> velocity_response(const BoundaryCondition& bc, const BoundaryPoint& bp,
+                                        const Geometry& geometry, double g0_over_dt) {
+  if (!bp.extrapolated) return {0.0, 0.0};
+  const Layout& lay = geometry.layout();
+  const bool three = lay.n(bp.direction) >= 3;
+  if (bc.kind == grid::BoundaryKind::Outflow && bc.convective) {
+    const auto n1 =
+        static_cast<std::size_t>(lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward));
+    const double c = bc.convective_speed / (geometry.point(n1) - geometry.point(bp.node)).norm();
+    if (!three) return {c / (g0_over_dt + c), 0.0};
+    const double d = g0_over_dt + 1.5 * c;
+    return {2.0 * c / d, -0.5 * c / d};
+  }
+  return extrapolation_weights(bc, bp, geometry);
+}
+
+std::array<double, 2> extrapolation_weights(const BoundaryCondition& bc, const BoundaryPoint& bp,
+                                            const Geometry& geometry) {
+  if (!bp.extrapolated) return {0.0, 0.0};
+  if (geometry.layout().n(bp.direction) < 3) return {1.0, 0.0};
+  if (bc.kind == grid::BoundaryKind::Outflow) return {2.0, -1.0};
+  return {4.0 / 3.0, -1.0 / 3.0};
+}
+
 bool BoundaryMap::pressure_fixed() const {
   for (const auto& bp : points_) {
-    if (conditions_[static_cast<std::size_t>(bp.condition)].pressure_condition ==
-        PressureCondition::Dirichlet) {
+    if (bp.pressure == PressureCondition::Dirichlet) {
       return true;
     }
   }

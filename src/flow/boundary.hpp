@@ -5,12 +5,14 @@
 //   inflow    u = given velocity,                    dp/dn = 0
 //   outflow   d2u/dn2 = 0, or convective du/dt + Uc du/dn = 0 (convective = true), dp/dn = 0
 //   symmetry  u.n = 0, d(u.t)/dn = 0 (planes normal to a coordinate axis), dp/dn = 0
-//   farfield  u = U_inf where U_inf.n_out < 0, du/dn = 0 elsewhere;  p = p_inf
+//   farfield  u = U_inf where U_inf.n_out < 0, du/dn = 0 elsewhere;  p = p_inf where U_inf
+//             leaves, dp/dn = 0 where it enters (freestream)
 // Any condition may instead impose the pressure (pressure = "dirichlet"). Values may depend on
 // position and time (manufactured solutions, moving walls).
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,7 +25,10 @@ namespace carena::flow {
 using VectorFunction = std::function<Eigen::Vector3d(const Eigen::Vector3d& x, double t)>;
 using ScalarFunction = std::function<double(const Eigen::Vector3d& x, double t)>;
 
-enum class PressureCondition { Neumann, Dirichlet };
+/// Freestream: the far-field value where U_inf leaves the domain (extrapolated velocity), zero
+/// normal gradient where it enters (imposed velocity), so that no point over-determines the
+/// pressure of an inflow.
+enum class PressureCondition { Neumann, Dirichlet, Freestream };
 
 struct BoundaryCondition {
   std::string patch;  ///< the grid patch name it applies to
@@ -35,7 +40,7 @@ struct BoundaryCondition {
   double convective_speed = 1.0;  ///< outflow: Uc
 };
 
-/// The default pressure condition of a kind: Dirichlet for far field, Neumann otherwise.
+/// The default pressure condition of a kind: Freestream for far field, Neumann otherwise.
 PressureCondition default_pressure_condition(grid::BoundaryKind kind);
 
 /// One boundary point with its condition.
@@ -45,7 +50,26 @@ struct BoundaryPoint {
   int direction = 0;                                 ///< index direction normal to the face
   int inward = 1;                                    ///< +1 on a min face, -1 on a max face
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< outward unit normal
+  /// The velocity follows the interior (outflow; far field where U_inf leaves the domain) rather
+  /// than being imposed. Fixed for the run (far fields are classified with U_inf at t = 0).
+  bool extrapolated = false;
+  /// The condition's pressure condition at this point (Freestream resolved to one of the two).
+  PressureCondition pressure = PressureCondition::Neumann;
 };
+
+/// How an extrapolated boundary point's velocity responds to the two points inward of it,
+/// u_b = w[0] u_1 + w[1] u_2 + (a part that does not depend on them), exactly as its momentum
+/// row says (MomentumAssembler::boundary_row): d2u/dn2 = 0 gives (2, -1), du/dn = 0 (4/3, -1/3),
+/// the convective condition (2c, -c/2)/(g0/dt + 3c/2) with c = Uc/h; (1, 0) and c/(g0/dt + c)
+/// with only two points in the direction. {0, 0} for imposed velocities. `g0_over_dt` is the
+/// BDF coefficient of u^(n+1) over the step.
+std::array<double, 2> velocity_response(const BoundaryCondition& bc, const BoundaryPoint& bp,
+                                        const Geometry& geometry, double g0_over_dt);
+/// The same extrapolation for a smooth field (the weights sum to one): the convective condition
+/// extrapolates linearly, (2, -1). Used for the boundary point's share of the momentum
+/// interpolation next to an open boundary (Projection).
+std::array<double, 2> extrapolation_weights(const BoundaryCondition& bc, const BoundaryPoint& bp,
+                                            const Geometry& geometry);
 
 class BoundaryMap {
  public:
@@ -59,6 +83,9 @@ class BoundaryMap {
   /// Index into points() of a stored point, -1 for interior points.
   long point_of(std::size_t node) const { return point_of_[node]; }
   bool is_boundary(std::size_t node) const { return point_of_[node] >= 0; }
+  const BoundaryPoint& point_at(std::size_t node) const {
+    return points_[static_cast<std::size_t>(point_of_[node])];
+  }
   const BoundaryCondition& condition_at(std::size_t node) const {
     return conditions_[static_cast<std::size_t>(
         points_[static_cast<std::size_t>(point_of_[node])].condition)];

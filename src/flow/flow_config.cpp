@@ -1,5 +1,7 @@
 #include "flow/flow_config.hpp"
 
+#include <cmath>
+
 #include "core/case.hpp"
 #include "core/schema.hpp"
 
@@ -65,11 +67,27 @@ const bool declared = [] {
             .add(KeySpec::reals("velocity", {0.0, 0.0, 0.0}, "m/s",
                                 "wall, inflow or far-field velocity")
                      .length(3))
-            .add(KeySpec::string("pressure", "default", "pressure condition")
-                     .choices({"default", "neumann", "dirichlet"}))
+            .add(KeySpec::string("pressure", "default",
+                                 "pressure condition: default (far field: freestream; others: "
+                                 "neumann), neumann (zero normal gradient), dirichlet "
+                                 "(pressure_value), freestream (pressure_value where the "
+                                 "velocity is extrapolated, zero gradient where it is imposed)")
+                     .choices({"default", "neumann", "dirichlet", "freestream"}))
             .add(KeySpec::real("pressure_value", 0.0, "m^2/s^2", "Dirichlet kinematic pressure"))
             .add(KeySpec::boolean("convective", false, "outflow: convective condition"))
             .add(KeySpec::real("convective_speed", 1.0, "m/s", "outflow: convection speed")
+                     .above(0.0)));
+  r.add(SectionSchema("flow.initial",
+                      "Initial field: a uniform velocity plus an optional Lamb-Oseen vortex "
+                      "(axis along z), e.g. to break a wake's symmetry")
+            .add(KeySpec::reals("velocity", {0.0, 0.0, 0.0}, "m/s", "uniform initial velocity")
+                     .length(3))
+            .add(KeySpec::real("vortex_circulation", 0.0, "m^2/s",
+                               "circulation Gamma of the vortex, counter-clockwise about +z (0: "
+                               "none)"))
+            .add(KeySpec::reals("vortex_centre", {0.0, 0.0}, "m", "vortex axis (x, y)").length(2))
+            .add(KeySpec::real("vortex_core", 0.5, "m",
+                               "core radius rc: u_theta = Gamma/(2 pi r) (1 - exp(-r^2/rc^2))")
                      .above(0.0)));
   for (const char* name : {"flow.momentum_solver", "flow.pressure_solver"}) {
     const bool p = std::string(name) == "flow.pressure_solver";
@@ -125,6 +143,22 @@ LinearSolverSettings solver_settings(const Section& s) {
 }
 }  // namespace
 
+Eigen::Vector3d InitialSpec::at(const Eigen::Vector3d& x) const {
+  Eigen::Vector3d v = velocity;
+  if (circulation != 0.0) {
+    const double dx = x.x() - vortex_centre.x(), dy = x.y() - vortex_centre.y();
+    const double r2 = dx * dx + dy * dy;
+    // u_theta / r, finite at the axis (the limit Gamma / (2 pi rc^2))
+    const double f =
+        r2 > 1e-24 * vortex_core * vortex_core
+            ? circulation / (2.0 * M_PI * r2) * -std::expm1(-r2 / (vortex_core * vortex_core))
+            : circulation / (2.0 * M_PI * vortex_core * vortex_core);
+    v.x() -= f * dy;
+    v.y() += f * dx;
+  }
+  return v;
+}
+
 FlowCaseSpec read_flow_config(Case& config) {
   FlowCaseSpec spec;
   Section f = config.section("flow");
@@ -168,9 +202,10 @@ FlowCaseSpec read_flow_config(Case& config) {
     const double pv = b.real("pressure_value");
     bc.pressure = [pv](const Eigen::Vector3d&, double) { return pv; };
     const std::string pc = b.string("pressure");
-    bc.pressure_condition = pc == "default"     ? default_pressure_condition(bc.kind)
-                            : pc == "dirichlet" ? PressureCondition::Dirichlet
-                                                : PressureCondition::Neumann;
+    bc.pressure_condition = pc == "default"      ? default_pressure_condition(bc.kind)
+                            : pc == "dirichlet"  ? PressureCondition::Dirichlet
+                            : pc == "freestream" ? PressureCondition::Freestream
+                                                 : PressureCondition::Neumann;
     bc.convective = b.boolean("convective");
     bc.convective_speed = b.real("convective_speed");
     spec.boundaries.push_back(std::move(bc));
@@ -178,6 +213,13 @@ FlowCaseSpec read_flow_config(Case& config) {
   if (spec.boundaries.empty()) {
     f.fail("nu", "the case has no [[flow.boundary]] sections");
   }
+  Section in = config.section("flow.initial");
+  const auto iv = in.reals("velocity");
+  spec.initial.velocity = {iv[0], iv[1], iv[2]};
+  spec.initial.circulation = in.real("vortex_circulation");
+  const auto vc = in.reals("vortex_centre");
+  spec.initial.vortex_centre = {vc[0], vc[1], 0.0};
+  spec.initial.vortex_core = in.real("vortex_core");
   Section c = config.section("flow.cavity_check");
   spec.cavity.enabled = c.boolean("enabled");
   spec.cavity.reference = c.path("reference");

@@ -3,6 +3,7 @@
 // and [flow.cavity_check]. Pressure is kinematic (p / rho, m^2/s^2).
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <vector>
 
@@ -34,6 +35,17 @@ struct ForcesSpec {
   double reference_length = 1.0;
 };
 
+/// The initial field: a uniform velocity plus an optional Lamb-Oseen vortex about an axis
+/// parallel to z, u_theta = Gamma / (2 pi r) (1 - exp(-r^2 / rc^2)) (divergence-free; a small
+/// one breaks the symmetry of a cylinder wake so that shedding starts early).
+struct InitialSpec {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double circulation = 0.0;
+  Eigen::Vector3d vortex_centre = Eigen::Vector3d::Zero();
+  double vortex_core = 1.0;
+  Eigen::Vector3d at(const Eigen::Vector3d& x) const;
+};
+
 struct FlowCaseSpec {
   BoxSpec box;
   bool from_generator = false;  ///< the grid of [grid] (carena::grid::generate_grid) instead
@@ -44,6 +56,7 @@ struct FlowCaseSpec {
   double steady_tolerance = 0.0;  ///< stop when max |du|/dt falls below (0: never)
   CavityCheckSpec cavity;
   ForcesSpec forces;
+  InitialSpec initial;
 };
 
 /// Reads and checks the flow sections; throws carena::InputError naming file and line.

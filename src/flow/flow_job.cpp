@@ -58,7 +58,8 @@ class FlowJob : public Job {
   }
 
   void run(RunContext& ctx) override {
-    solver_->set_initial({}, {}, 0.0);
+    const InitialSpec init = spec_.initial;
+    solver_->set_initial([init](const Eigen::Vector3d& x, double) { return init.at(x); }, {}, 0.0);
     io::CsvWriter history(ctx.output / "residuals.csv", {{"step", "-"},
                                                          {"t", "s"},
                                                          {"outer", "-"},

@@ -102,9 +102,9 @@ void FlowSolver::solve_momentum() {
         step_ + 1, inputs_.time, report_.outer + 1, block_name_));
   }
   if (report_.outer == 0) first_residual_ = residual;
-  // Relative to the first outer iteration; a residual at round-off level of the right-hand side
-  // (a converged steady state) counts as converged.
-  const double floor = 1e-12 * scale;
+  // Relative to the first outer iteration; a residual below what the momentum solver's own
+  // tolerance leaves of the right-hand side (a converged steady state) counts as converged.
+  const double floor = std::max(1e-12, settings_.momentum.rtol) * scale;
   report_.momentum_residual = residual <= floor ? 0.0 : residual / std::max(first_residual_, floor);
 }
 
@@ -115,11 +115,12 @@ void FlowSolver::solve_pressure() {
   // pressure correction acts as an under- or over-relaxed one, which the outer iterations
   // absorb (docs/numerics.md).
   const double a = rc_dt_ / 1.5;
+  inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
   const auto div = projection_->divergence(u_, p_, a);
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
   report_.continuity_residual = mx;
-  const auto r = projection_->project(u_, p_, a, inputs_.time);
+  const auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt);
   report_.pressure_iterations = r.iterations;
 }
 

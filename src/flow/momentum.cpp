@@ -139,19 +139,29 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
       a.add(n1, -w);
     }
   };
+  // An extrapolated point with a zero-gradient pressure carries the outflow's mass-balance shift
+  // (Projection::balance_outflow): u_b = extrapolation + shift n, so `diag * shift n_c` joins the
+  // right-hand side of a row whose u_b coefficient is diag.
+  const double shift = bp.extrapolated && bp.pressure == PressureCondition::Neumann
+                           ? in.outflow_shift * bp.normal[c]
+                           : 0.0;
+  const double zg = n2 >= 0 ? 1.5 : 1.0;  // u_b coefficient of zero_gradient(1)
   switch (bc.kind) {
     case grid::BoundaryKind::Outflow:
       if (bc.convective) {
         const double h = (geo_.point(uz(n1)) - x).norm();
         a.add(static_cast<long>(n), in.bdf[0] / in.dt);
         zero_gradient(bc.convective_speed / h);
-        rhs = -(in.bdf[1] * (*s.previous)[n] + in.bdf[2] * (*s.previous2)[n]) / in.dt;
+        rhs = -(in.bdf[1] * (*s.previous)[n] + in.bdf[2] * (*s.previous2)[n]) / in.dt +
+              (in.bdf[0] / in.dt + zg * bc.convective_speed / h) * shift;
       } else if (n2 >= 0) {
         a.add(static_cast<long>(n), 1.0);
         a.add(n1, -2.0);
         a.add(n2, 1.0);
+        rhs = shift;
       } else {
         zero_gradient(1.0);
+        rhs = shift;
       }
       return;
     case grid::BoundaryKind::Symmetry:
@@ -162,10 +172,11 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
       }
       return;
     case grid::BoundaryKind::FarField: {
-      const bool inflow = value.dot(bp.normal) < 0.0;
+      // velocity_response() mirrors these rows
+      const bool inflow = !bp.extrapolated;
       a.add(static_cast<long>(n), inflow ? 1.0 : 0.0);
       zero_gradient(inflow ? 0.0 : 1.0);
-      rhs = inflow ? value[c] : 0.0;
+      rhs = inflow ? value[c] : zg * shift;
       return;
     }
     default: dirichlet(value[c]); return;

@@ -26,6 +26,9 @@ struct MomentumInputs {
   const std::vector<double>* nu = nullptr;  ///< kinematic viscosity per point
   const std::array<std::vector<double>, 3>* contravariant = nullptr;  ///< U^j / J per point
   ConvectionScheme scheme = ConvectionScheme::SecondOrderUpwind;
+  /// Normal velocity added to extrapolated zero-gradient-pressure boundary points so that the
+  /// outflow balances the inflow (Projection::balance_outflow) [m/s].
+  double outflow_shift = 0.0;
 };
 
 struct ComponentState {

@@ -20,7 +20,33 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
       break;
     }
   }
+  if (!bcs_.pressure_fixed()) {
+    const Layout& lay = geo_.layout();
+    for (const auto& bp : bcs_.points()) {
+      if (!bp.extrapolated || bp.pressure != PressureCondition::Neumann) continue;
+      const auto n1 = uz(lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward));
+      if (bcs_.is_boundary(n1)) continue;  // an edge point: no interior face
+      const Eigen::Vector3d b(geo_.b(bp.direction, 0)[bp.node], geo_.b(bp.direction, 1)[bp.node],
+                              geo_.b(bp.direction, 2)[bp.node]);
+      balance_area_ += b.norm();
+    }
+  }
   build_matrix();
+}
+
+double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
+                                   const std::vector<double>& p, double a) const {
+  if (!(balance_area_ > 0.0)) return 0.0;
+  // The interior faces cancel in the sum: what is left is the net outward boundary flux.
+  const auto div = divergence(u, p, a);
+  double net = 0.0;
+  for (double v : div) net += v;
+  const double delta = -net / balance_area_;
+  for (const auto& bp : bcs_.points()) {
+    if (!bp.extrapolated || bp.pressure != PressureCondition::Neumann) continue;
+    for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] += delta * bp.normal[c];
+  }
+  return delta;
 }
 
 double Projection::contravariant(const std::array<std::vector<double>, 3>& u, int d,
@@ -51,8 +77,7 @@ void Projection::build_matrix() {
     if (bcs_.is_boundary(q)) {
       const auto& bp = bcs_.points()[uz(bcs_.point_of(q))];
       matrix_.add(static_cast<long>(q), 1.0);
-      const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
-      if (bc.pressure_condition == PressureCondition::Neumann && static_cast<long>(q) != pinned_) {
+      if (bp.pressure == PressureCondition::Neumann && static_cast<long>(q) != pinned_) {
         matrix_.add(lay.neighbour(ijk, bp.direction, bp.inward), -1.0);
       }
       continue;
@@ -60,8 +85,9 @@ void Projection::build_matrix() {
     for (int d = 0; d < 3; ++d) {
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
-        if (bcs_.is_boundary(m)) {
-          if (bcs_.condition_at(m).pressure_condition == PressureCondition::Neumann) continue;
+        const Face kind = face_kind(m);
+        if (kind == Face::Fixed) continue;
+        if (kind == Face::FixedDirichlet) {
           // The face flux is the average of the nodal fluxes and only q's velocity is
           // corrected: the flux changes by -a G'_d(q) / 2 (nodal, central), so the row says so.
           for (int l = 0; l < 3; ++l) {
@@ -71,6 +97,7 @@ void Projection::build_matrix() {
           }
           continue;
         }
+        // Interior and open faces: the compact face gradient (an open boundary point's p' is 0).
         const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
         matrix_.add(static_cast<long>(m), -gf);
         matrix_.add(static_cast<long>(q), gf);
@@ -91,6 +118,53 @@ void Projection::build_matrix() {
   solver_.set_matrix(matrix_);
 }
 
+Projection::Face Projection::face_kind(std::size_t m) const {
+  if (!bcs_.is_boundary(m)) return Face::Interior;
+  const auto& bp = bcs_.point_at(m);
+  if (bp.pressure == PressureCondition::Neumann) return Face::Fixed;
+  return bp.extrapolated ? Face::Open : Face::FixedDirichlet;
+}
+
+Eigen::Vector3d Projection::nodal_gradient(const std::vector<double>& p, std::size_t r) const {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  if (bcs_.is_boundary(r)) return v;
+  const Layout& lay = geo_.layout();
+  const auto ijk = lay.ijk(r);
+  for (int l = 0; l < 3; ++l) {
+    const double dl = 0.5 * (p[uz(lay.neighbour(ijk, l, 1))] - p[uz(lay.neighbour(ijk, l, -1))]);
+    for (int c = 0; c < 3; ++c) v[c] += geo_.b(l, c)[r] * dl;
+  }
+  return v / geo_.jacobian()[r];
+}
+
+double Projection::face_gradient(const std::vector<double>& p, std::size_t q, std::size_t m, int d,
+                                 int s) const {
+  const Layout& lay = geo_.layout();
+  const auto ijk = lay.ijk(q);
+  const auto mijk = lay.ijk(m);
+  const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
+  double face = gf * static_cast<double>(s) * (p[m] - p[q]);
+  for (int l = 0; l < 3; ++l) {
+    if (l == d) continue;
+    const double gl = 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
+    const double dq = 0.5 * (p[uz(lay.neighbour(ijk, l, 1))] - p[uz(lay.neighbour(ijk, l, -1))]);
+    const double dm = 0.5 * (p[uz(lay.neighbour(mijk, l, 1))] - p[uz(lay.neighbour(mijk, l, -1))]);
+    face += gl * 0.5 * (dq + dm);
+  }
+  return face;
+}
+
+double Projection::extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const {
+  const Layout& lay = geo_.layout();
+  const auto& bp = bcs_.points()[uz(bcs_.point_of(m))];
+  const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
+  const auto w = extrapolation_weights(bc, bp, geo_);
+  const auto ijk = lay.ijk(m);
+  Eigen::Vector3d v = w[0] * nodal_gradient(p, uz(lay.neighbour(ijk, d, bp.inward)));
+  if (w[1] != 0.0) v += w[1] * nodal_gradient(p, uz(lay.neighbour(ijk, d, 2 * bp.inward)));
+  return geo_.b(d, 0)[m] * v[0] + geo_.b(d, 1)[m] * v[1] + geo_.b(d, 2)[m] * v[2];
+}
+
 std::vector<double> Projection::divergence(const std::array<std::vector<double>, 3>& u,
                                            const std::vector<double>& p, double a) const {
   const Layout& lay = geo_.layout();
@@ -102,26 +176,19 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     for (int d = 0; d < 3; ++d) {
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
+        const double mean = 0.5 * (contravariant(u, d, q) + contravariant(u, d, m));
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
-        if (bcs_.is_boundary(m)) {
-          flux = bcs_.condition_at(m).pressure_condition == PressureCondition::Neumann
-                     ? contravariant(u, d, m)
-                     : 0.5 * (contravariant(u, d, q) + contravariant(u, d, m));
-        } else {
-          const auto mijk = lay.ijk(m);
-          const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
-          double face = gf * static_cast<double>(s) * (p[m] - p[q]);
-          for (int l = 0; l < 3; ++l) {
-            if (l == d) continue;
-            const double gl = 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
-            const double dq =
-                0.5 * (p[uz(lay.neighbour(ijk, l, 1))] - p[uz(lay.neighbour(ijk, l, -1))]);
-            const double dm =
-                0.5 * (p[uz(lay.neighbour(mijk, l, 1))] - p[uz(lay.neighbour(mijk, l, -1))]);
-            face += gl * 0.5 * (dq + dm);
-          }
-          const double avg = 0.5 * (normal_gradient(p, d, q) + normal_gradient(p, d, m));
-          flux = 0.5 * (contravariant(u, d, q) + contravariant(u, d, m)) + a * (avg - face);
+        switch (face_kind(m)) {
+          case Face::Fixed: flux = contravariant(u, d, m); break;
+          case Face::FixedDirichlet: flux = mean; break;
+          case Face::Open:
+            flux = mean + a * (0.5 * (normal_gradient(p, d, q) + extrapolated_gradient(p, m, d)) -
+                               face_gradient(p, q, m, d, s));
+            break;
+          case Face::Interior:
+            flux = mean + a * (0.5 * (normal_gradient(p, d, q) + normal_gradient(p, d, m)) -
+                               face_gradient(p, q, m, d, s));
+            break;
         }
         div[q] += static_cast<double>(s) * flux;
       }
@@ -131,7 +198,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
 }
 
 LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std::vector<double>& p,
-                                      double a, double time) {
+                                      double a, double time, double g0_over_dt) {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   auto rhs = divergence(u, p, a);
@@ -140,14 +207,21 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
   const auto result = solver_.solve(rhs, dp_);
   for (std::size_t q = 0; q < n; ++q) {
     if (bcs_.is_boundary(q)) continue;
-    const auto ijk = lay.ijk(q);
-    const double jinv = 1.0 / geo_.jacobian()[q];
-    for (int l = 0; l < 3; ++l) {
-      const double dl =
-          0.5 * (dp_[uz(lay.neighbour(ijk, l, 1))] - dp_[uz(lay.neighbour(ijk, l, -1))]);
-      for (int c = 0; c < 3; ++c)
-        u[static_cast<std::size_t>(c)][q] -= a * jinv * geo_.b(l, c)[q] * dl;
-    }
+    const Eigen::Vector3d v = nodal_gradient(dp_, q);
+    for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][q] -= a * v[c];
+  }
+  // Extrapolated boundary velocities follow the corrected interior as their momentum rows say,
+  // so that the open faces' fluxes change by exactly -a G'_face, as the correction assumed.
+  for (const auto& bp : bcs_.points()) {
+    const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
+    const auto w = velocity_response(bc, bp, geo_, g0_over_dt);
+    if (w[0] == 0.0 && w[1] == 0.0) continue;
+    const auto ijk = lay.ijk(bp.node);
+    Eigen::Vector3d dv =
+        w[0] * nodal_gradient(dp_, uz(lay.neighbour(ijk, bp.direction, bp.inward)));
+    if (w[1] != 0.0)
+      dv += w[1] * nodal_gradient(dp_, uz(lay.neighbour(ijk, bp.direction, 2 * bp.inward)));
+    for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] -= a * dv[c];
   }
   for (std::size_t q = 0; q < n; ++q) p[q] += dp_[q];
   apply_pressure_boundaries(p, time);
@@ -159,7 +233,7 @@ void Projection::apply_pressure_boundaries(std::vector<double>& p, double time) 
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto& bp : bcs_.points()) {
       const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
-      if (bc.pressure_condition == PressureCondition::Dirichlet) {
+      if (bp.pressure == PressureCondition::Dirichlet) {
         p[bp.node] = bc.pressure ? bc.pressure(geo_.point(bp.node), time) : 0.0;
         continue;
       }

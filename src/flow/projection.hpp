@@ -6,8 +6,13 @@
 // fluxes U* carry a Rhie & Chow (1983, AIAA J. 21(11) 1525-1532) type momentum interpolation
 // term a [avg(G_d) - G_d,face] of the current pressure, which removes the odd-even decoupling of
 // collocated grids. Then u -= a (1/J) b^l_c dp'/dxi^l (nodal, central) and p += p'.
+// Open boundaries (extrapolated velocity, imposed pressure) take part in the momentum
+// interpolation with the boundary point's gradient extrapolated as its velocity is, so that the
+// face flux responds to p' exactly as the correction assumes; their velocities follow the
+// corrected interior. See face_kind() for every boundary face.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <vector>
@@ -28,15 +33,36 @@ class Projection {
   /// momentum-interpolated face fluxes of (u, p) and factor a.
   std::vector<double> divergence(const std::array<std::vector<double>, 3>& u,
                                  const std::vector<double>& p, double a) const;
+  /// Where no boundary fixes the pressure and some extrapolated points have a zero-gradient
+  /// pressure (an outflow in the sense of Ferziger & Peric 2002, 8.10), the continuity equations
+  /// are only compatible when the boundary fluxes balance: adds one normal velocity delta to
+  /// those points so that they do, and returns delta (0 otherwise).
+  double balance_outflow(std::array<std::vector<double>, 3>& u, const std::vector<double>& p,
+                         double a) const;
   /// Solves for p' and corrects u and p in place; returns the linear solve's result.
+  /// `g0_over_dt` (BDF coefficient over the step) sets how convective outflow points respond.
   LinearSolveResult project(std::array<std::vector<double>, 3>& u, std::vector<double>& p, double a,
-                            double time);
+                            double time, double g0_over_dt);
   /// Sets boundary pressures from their conditions (Dirichlet value or zero normal gradient).
   void apply_pressure_boundaries(std::vector<double>& p, double time) const;
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
 
  private:
+  /// How the face between an interior point and its neighbour m carries flux: Interior (momentum
+  /// interpolation), Fixed (m's own flux, untouched by the correction: imposed velocity or
+  /// Neumann pressure), FixedDirichlet (imposed velocity, imposed pressure: the mean of the two
+  /// nodal fluxes) or Open (extrapolated velocity, imposed pressure: momentum interpolation with
+  /// m's gradient extrapolated as its velocity is).
+  enum class Face { Interior, Fixed, FixedDirichlet, Open };
+  Face face_kind(std::size_t m) const;
+  /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).
+  Eigen::Vector3d nodal_gradient(const std::vector<double>& p, std::size_t r) const;
+  /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d.
+  double face_gradient(const std::vector<double>& p, std::size_t q, std::size_t m, int d,
+                       int s) const;
+  /// b^d(m) . (w1 grad p(n1) + w2 grad p(n2)) at an open boundary point m.
+  double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
   double normal_gradient(const std::vector<double>& p, int d, std::size_t q) const;
@@ -46,6 +72,7 @@ class Projection {
   LinearSolver solver_;
   std::vector<double> dp_;
   long pinned_ = -1;
+  double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
 };
 
 }  // namespace carena::flow
