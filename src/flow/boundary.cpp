@@ -25,8 +25,9 @@ PressureCondition default_pressure_condition(grid::BoundaryKind kind) {
                                               : PressureCondition::Neumann;
 }
 
-BoundaryMap::BoundaryMap(const grid::Block& block, const Geometry& geometry,
-                         std::vector<BoundaryCondition> conditions)
+BoundaryMap::BoundaryMap(
+    const grid::Block& block, const Geometry& geometry, std::vector<BoundaryCondition> conditions,
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity)
     : conditions_(std::move(conditions)) {
   const Layout& lay = geometry.layout();
   point_of_.assign(lay.size(), -1);
@@ -69,8 +70,9 @@ BoundaryMap::BoundaryMap(const grid::Block& block, const Geometry& geometry,
         if (bc.kind == grid::BoundaryKind::Outflow) {
           bp.extrapolated = true;
         } else if (bc.kind == grid::BoundaryKind::FarField) {
-          const Eigen::Vector3d u_inf =
+          Eigen::Vector3d u_inf =
               bc.velocity ? bc.velocity(geometry.point(q), 0.0) : Eigen::Vector3d::Zero();
+          if (grid_velocity) u_inf -= grid_velocity(geometry.point(q));
           bp.extrapolated = !(u_inf.dot(bp.normal) < 0.0);
         }
         bp.pressure = bc.pressure_condition;

@@ -75,8 +75,11 @@ class BoundaryMap {
  public:
   /// Every non-periodic face point must be covered by a patch with a condition; throws
   /// carena::InputError-free carena::Error naming the block, face and patch otherwise.
+  /// `grid_velocity` (may be empty) is the grid's velocity at t = 0: a far-field point is an
+  /// outflow where U_inf - xdot leaves the domain.
   BoundaryMap(const grid::Block& block, const Geometry& geometry,
-              std::vector<BoundaryCondition> conditions);
+              std::vector<BoundaryCondition> conditions,
+              const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity = {});
 
   const std::vector<BoundaryCondition>& conditions() const { return conditions_; }
   const std::vector<BoundaryPoint>& points() const { return points_; }

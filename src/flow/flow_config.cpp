@@ -1,5 +1,7 @@
 #include "flow/flow_config.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/case.hpp"
@@ -77,6 +79,18 @@ const bool declared = [] {
             .add(KeySpec::boolean("convective", false, "outflow: convective condition"))
             .add(KeySpec::real("convective_speed", 1.0, "m/s", "outflow: convection speed")
                      .above(0.0)));
+  r.add(SectionSchema("flow.motion",
+                      "Prescribed rigid motion of the whole grid: x(t) = c + V t + R(omega t) "
+                      "(x0 - c); walls move with it, far-field and inflow velocities are the "
+                      "fluid's in the inertial frame")
+            .add(KeySpec::reals("velocity", {0.0, 0.0, 0.0}, "m/s", "translation velocity V")
+                     .length(3))
+            .add(KeySpec::reals("angular_velocity", {0.0, 0.0, 0.0}, "rad/s",
+                                "angular velocity omega")
+                     .length(3))
+            .add(KeySpec::reals("centre", {0.0, 0.0, 0.0}, "m",
+                                "rotation centre c at t = 0 (it moves with V)")
+                     .length(3)));
   r.add(SectionSchema("flow.initial",
                       "Initial field: a uniform velocity plus an optional Lamb-Oseen vortex "
                       "(axis along z), e.g. to break a wake's symmetry")
@@ -128,7 +142,11 @@ const bool declared = [] {
                    .above(0.0))
           .add(KeySpec::real("reference_length", 1.0, "m",
                              "length of the Strouhal number St = f L / V")
-                   .above(0.0)));
+                   .above(0.0))
+          .add(KeySpec::real("average_from", 0.0, "s",
+                             "start of the window over which means, Strouhal number and lift "
+                             "amplitude are taken (0: the second half of the run)")
+                   .range(0.0, 1e30)));
   return true;
 }();
 
@@ -213,6 +231,11 @@ FlowCaseSpec read_flow_config(Case& config) {
   if (spec.boundaries.empty()) {
     f.fail("nu", "the case has no [[flow.boundary]] sections");
   }
+  Section mo = config.section("flow.motion");
+  const auto mv = mo.reals("velocity"), mw = mo.reals("angular_velocity"), mc = mo.reals("centre");
+  spec.settings.motion.velocity = {mv[0], mv[1], mv[2]};
+  spec.settings.motion.angular_velocity = {mw[0], mw[1], mw[2]};
+  spec.settings.motion.centre = {mc[0], mc[1], mc[2]};
   Section in = config.section("flow.initial");
   const auto iv = in.reals("velocity");
   spec.initial.velocity = {iv[0], iv[1], iv[2]};
@@ -236,6 +259,9 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.forces.reference_area = fo.real("reference_area");
   spec.forces.reference_velocity = fo.real("reference_velocity");
   spec.forces.reference_length = fo.real("reference_length");
+  spec.forces.average_from = fo.real("average_from");
+  if (spec.forces.average_from >= spec.t_end)
+    fo.fail("average_from", fmt::format("must be before flow.t_end = {} s", spec.t_end));
   if (spec.forces.enabled) {
     for (const std::string& name : spec.forces.loads.patches) {
       bool wall = false;

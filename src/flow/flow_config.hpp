@@ -33,6 +33,7 @@ struct ForcesSpec {
   double reference_area = 0.0;  ///< 0: no coefficients
   double reference_velocity = 1.0;
   double reference_length = 1.0;
+  double average_from = 0.0;  ///< start of the window of means and shedding (0: half the run)
 };
 
 /// The initial field: a uniform velocity plus an optional Lamb-Oseen vortex about an axis

@@ -154,7 +154,17 @@ class FlowJob : public Job {
         }
       }
     }
-    vtk.write(solver_->time(), grid_,
+    // on a moving grid, the block where it is now
+    grid::Grid placed = grid_;
+    if (spec_.settings.motion.moving()) {
+      grid::Block& pb = placed.blocks[0];
+      for (std::size_t b = 0; b < pb.size(); ++b) {
+        const Eigen::Vector3d x =
+            solver_->moved({block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]});
+        for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
+      }
+    }
+    vtk.write(solver_->time(), placed,
               {{io::VtkField::vector("velocity", full[0], full[1], full[2]),
                 io::VtkField::scalar("pressure", full[3])}});
   }
@@ -191,7 +201,7 @@ class FlowJob : public Job {
                       "moment about the centre, last evaluation");
     }
     ctx.summary.set("wetted_area", l.area, "m^2", "area of the chosen walls");
-    // Time-weighted means over the second half of the simulated time (the transient left out).
+    // Time-weighted means over the averaging window (the transient left out).
     const std::size_t half = second_half();
     Eigen::Vector3d mean = history_f_.back();
     if (half + 1 < history_f_.size()) {
@@ -204,7 +214,7 @@ class FlowJob : public Job {
     if (q > 0.0) {
       for (int c = 0; c < 3; ++c)
         ctx.summary.set(fmt::format("mean_C{}", axes[c]), mean[c] / q, "-",
-                        "force coefficient, mean over the second half of the run");
+                        "force coefficient, time mean over the averaging window");
     }
     if (q > 0.0) report_shedding(ctx, q);
     io::Panel panel;
@@ -221,14 +231,17 @@ class FlowJob : public Job {
     io::plot_png(ctx.output / "forces.png", {panel}, "carena flow: wall forces");
   }
 
-  /// First sample of the second half of the simulated time spanned by the force history.
+  /// First sample of the averaging window: from [flow.forces] average_from, or the second half
+  /// of the simulated time spanned by the force history.
   std::size_t second_half() const {
-    const double mid = 0.5 * (history_t_.front() + history_t_.back());
+    const double mid = spec_.forces.average_from > 0.0
+                           ? spec_.forces.average_from
+                           : 0.5 * (history_t_.front() + history_t_.back());
     return static_cast<std::size_t>(std::lower_bound(history_t_.begin(), history_t_.end(), mid) -
                                     history_t_.begin());
   }
 
-  /// Periodic shedding over the second half of the force history (the transient left out).
+  /// Periodic shedding over the averaging window (the transient left out).
   void report_shedding(RunContext& ctx, double q) {
     const std::size_t half = second_half();
     std::vector<double> t, cd, cl;
@@ -241,8 +254,8 @@ class FlowJob : public Job {
     const auto s = forces::analyse_shedding(t, cd, cl, f.reference_length, f.reference_velocity);
     if (!s) {
       log().info(
-          "forces: no periodic side force in the second half of the run (3 upward "
-          "crossings of its mean are needed for a Strouhal number)");
+          "forces: no periodic side force in the averaging window (3 upward crossings of its "
+          "mean are needed for a Strouhal number)");
       return;
     }
     ctx.summary.set("strouhal", s->strouhal, "-", "f L / V from the side-force period");
@@ -262,9 +275,9 @@ class FlowJob : public Job {
   std::unique_ptr<FlowSolver> solver_;
 };
 
-const bool registered = JobRegistry::instance().add(
-    "flow", "incompressible Navier-Stokes on a box grid (cavity, channel)",
-    [] { return std::make_unique<FlowJob>(); });
+const bool registered =
+    JobRegistry::instance().add("flow", "incompressible Navier-Stokes (cavity, channel, cylinder)",
+                                [] { return std::make_unique<FlowJob>(); });
 
 }  // namespace
 }  // namespace carena::flow

@@ -2,17 +2,25 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/error.hpp"
 
 namespace carena::flow {
 
+Eigen::Matrix3d GridMotion::rotation(double t) const {
+  const double w = angular_velocity.norm();
+  if (!(w > 0.0)) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(w * t, angular_velocity / w).toRotationMatrix();
+}
+
 FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> conditions,
                        FlowSettings settings)
     : block_name_(block.name()),
       geo_(block, Layout(block)),
-      bcs_(block, geo_, std::move(conditions)),
+      bcs_(block, geo_, std::move(conditions),
+           [m = settings.motion](const Eigen::Vector3d& x) { return m.point_velocity(x, 0.0); }),
       settings_(std::move(settings)),
       momentum_(geo_, bcs_) {
   const std::size_t n = geo_.layout().size();
@@ -29,18 +37,35 @@ FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> 
   }
   p_.assign(n, 0.0);
   nu_.assign(n, settings_.nu);
+  if (settings_.motion.moving())
+    for (auto& v : xdot_) v.assign(n, 0.0);
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
+  if (has_symmetry_ && !settings_.motion.angular_velocity.isZero(0.0))
+    throw Error("block '" + block_name_ +
+                "': a symmetry plane cannot rotate with the grid (symmetry planes must stay "
+                "normal to a coordinate axis)");
   projection_ = std::make_unique<Projection>(geo_, bcs_, settings_.pressure);
   stages_.add("convecting velocity", [this] { update_contravariant(); });
   stages_.add("momentum", [this] { solve_momentum(); });
   stages_.add("pressure", [this] { solve_pressure(); });
 }
 
+void FlowSolver::place_grid(double t) {
+  if (!settings_.motion.moving()) return;
+  const GridMotion& m = settings_.motion;
+  geo_.place(m.rotation(t), m.centre, m.origin(t));
+  for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
+    const Eigen::Vector3d v = m.point_velocity(geo_.point(q), t);
+    for (std::size_t c = 0; c < 3; ++c) xdot_[c][q] = v[static_cast<int>(c)];
+  }
+}
+
 void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunction& pressure,
                              double t0) {
   const std::size_t n = geo_.layout().size();
+  place_grid(t0);
   for (std::size_t q = 0; q < n; ++q) {
     const Eigen::Vector3d x = geo_.point(q);
     const Eigen::Vector3d v = velocity ? velocity(x, t0) : Eigen::Vector3d::Zero();
@@ -52,8 +77,10 @@ void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunctio
   for (const BoundaryPoint& bp : bcs_.points()) {
     const BoundaryCondition& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
     if (bc.kind != grid::BoundaryKind::Wall && bc.kind != grid::BoundaryKind::Inflow) continue;
-    const Eigen::Vector3d v =
+    Eigen::Vector3d v =
         bc.velocity ? bc.velocity(geo_.point(bp.node), t0) : Eigen::Vector3d::Zero();
+    if (bc.kind == grid::BoundaryKind::Wall && !xdot_[0].empty())
+      v += Eigen::Vector3d(xdot_[0][bp.node], xdot_[1][bp.node], xdot_[2][bp.node]);
     for (std::size_t c = 0; c < 3; ++c) u_[c][bp.node] = v[static_cast<int>(c)];
   }
   time_ = t0;
@@ -62,13 +89,16 @@ void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunctio
 }
 
 void FlowSolver::update_contravariant() {
+  // The convecting velocity relative to the grid, U^j / J = b^j . (u - xdot) / J.
   const std::size_t n = geo_.layout().size();
+  const bool moving = !xdot_[0].empty();
   for (int j = 0; j < 3; ++j) {
     auto& out = contra_[static_cast<std::size_t>(j)];
     for (std::size_t q = 0; q < n; ++q) {
-      out[q] =
-          (geo_.b(j, 0)[q] * u_[0][q] + geo_.b(j, 1)[q] * u_[1][q] + geo_.b(j, 2)[q] * u_[2][q]) /
-          geo_.jacobian()[q];
+      double s = 0.0;
+      for (std::size_t c = 0; c < 3; ++c)
+        s += geo_.b(j, static_cast<int>(c))[q] * (u_[c][q] - (moving ? xdot_[c][q] : 0.0));
+      out[q] = s / geo_.jacobian()[q];
     }
   }
 }
@@ -195,6 +225,8 @@ StepReport FlowSolver::step(double dt_limit) {
     inputs_.bdf = {(1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)};
   }
   inputs_.time = time_ + dt;
+  place_grid(inputs_.time);
+  inputs_.grid_velocity = xdot_[0].empty() ? nullptr : &xdot_;
   inputs_.nu = &nu_;
   inputs_.contravariant = &contra_;
   inputs_.scheme = settings_.scheme;

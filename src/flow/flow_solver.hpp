@@ -23,6 +23,27 @@
 
 namespace carena::flow {
 
+/// A prescribed rigid motion of the whole grid (docs/numerics.md, moving grids): the points
+/// built at x0 sit at x(t) = c0 + V t + R(omega t) (x0 - c0) and move at
+/// xdot = V + omega x (x - c0 - V t). Walls move with the grid (their `velocity` is relative to
+/// it); inflow and far-field velocities are those of the fluid in the inertial frame.
+struct GridMotion {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          ///< V [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< omega [rad/s]
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();            ///< c0, rotation centre at t = 0
+  bool moving() const { return !velocity.isZero(0.0) || !angular_velocity.isZero(0.0); }
+  Eigen::Matrix3d rotation(double t) const;
+  Eigen::Vector3d origin(double t) const { return centre + velocity * t; }
+  /// Where the point built at x0 is at time t.
+  Eigen::Vector3d position(const Eigen::Vector3d& x0, double t) const {
+    return origin(t) + rotation(t) * (x0 - centre);
+  }
+  /// Grid velocity at the current position x at time t.
+  Eigen::Vector3d point_velocity(const Eigen::Vector3d& x, double t) const {
+    return velocity + angular_velocity.cross(x - origin(t));
+  }
+};
+
 struct FlowSettings {
   double nu = 1e-2;  ///< kinematic viscosity (1/Re in dimensionless form)
   double dt = 1e-2;  ///< the time step; with cfl > 0 the first and the largest one
@@ -40,6 +61,7 @@ struct FlowSettings {
   /// Time scale of the Rhie-Chow coefficient a_rc = dt_rc / 1.5 (0: dt, the largest step).
   /// Fixed for a run, so that the converged spatial operator does not change with the step.
   double rhie_chow_dt = 0.0;
+  GridMotion motion;
   LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200};
   LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8, 1e-14, 200};
 };
@@ -80,11 +102,17 @@ class FlowSolver {
   double time() const { return time_; }
   long steps() const { return step_; }
   const FlowSettings& settings() const { return settings_; }
+  /// Where a point of the block as built is now (the identity on a static grid).
+  Eigen::Vector3d moved(const Eigen::Vector3d& x0) const {
+    return settings_.motion.moving() ? settings_.motion.position(x0, time_) : x0;
+  }
   Stages& stages() { return stages_; }
   Timers& timers() { return timers_; }
 
  private:
   void update_contravariant();
+  /// Moves the grid to its position at time t and sets the grid velocity of every point.
+  void place_grid(double t);
   /// Throws carena::NumericalError naming step, outer iteration, block, point (i, j, k),
   /// position and value when the fields hold a NaN/Inf or a speed above the limit.
   void check_fields(const char* where) const;
@@ -98,6 +126,7 @@ class FlowSolver {
   std::unique_ptr<Projection> projection_;
   std::array<std::unique_ptr<LinearSolver>, 3> momentum_solvers_;
   std::array<std::vector<double>, 3> u_, u_old_, u_old2_, source_, total_source_, contra_;
+  std::array<std::vector<double>, 3> xdot_;  ///< grid velocity per point (empty: static grid)
   std::vector<double> p_, nu_;
   VectorFunction source_function_;
   double time_ = 0.0;

@@ -67,6 +67,26 @@ Geometry::Geometry(const grid::Block& block, const Layout& layout) : layout_(lay
   }
 }
 
+void Geometry::place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,
+                     const Eigen::Vector3d& origin) {
+  const std::size_t n = layout_.size();
+  if (x0_[0].empty()) {
+    x0_ = x_;
+    b0_ = b_;
+  }
+  rotation_ = rotation;
+  for (std::size_t q = 0; q < n; ++q) {
+    const Eigen::Vector3d x0(x0_[0][q], x0_[1][q], x0_[2][q]);
+    const Eigen::Vector3d x = origin + rotation * (x0 - origin0);
+    for (int c = 0; c < 3; ++c) x_[idx(c)][q] = x[c];
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d b0(b0_[idx(j)][0][q], b0_[idx(j)][1][q], b0_[idx(j)][2][q]);
+      const Eigen::Vector3d b = rotation * b0;
+      for (int c = 0; c < 3; ++c) b_[idx(j)][idx(c)][q] = b[c];
+    }
+  }
+}
+
 std::vector<double> Geometry::difference(const std::vector<double>& f, int d,
                                          const std::vector<double>& shift) const {
   const std::size_t n = layout_.size();

@@ -37,10 +37,21 @@ class Geometry {
   /// sum_j D_j b^j_i: the discrete GCL residual for coordinate i.
   std::vector<double> gcl_residual(int i) const;
 
+  /// Places the block rigidly: x = origin + R (x0 - origin0) for the points x0 it was built
+  /// with, b^j = R b0^j; J and g^{jl} do not change under a rigid motion, so the discrete GCL
+  /// holds at every position and the pressure operator stays as it was built.
+  void place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,
+             const Eigen::Vector3d& origin);
+  /// The rotation of the last place() (identity as built): it turns vectors of the built
+  /// block, such as boundary normals, into the current ones.
+  const Eigen::Matrix3d& rotation() const { return rotation_; }
+
  private:
   static std::size_t idx(int v) { return static_cast<std::size_t>(v); }
   Layout layout_;
-  std::array<std::vector<double>, 3> x_;
+  std::array<std::vector<double>, 3> x_, x0_;
+  std::array<std::array<std::vector<double>, 3>, 3> b0_;
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   std::vector<double> jac_;
   std::array<std::array<std::vector<double>, 3>, 3> b_;
   std::array<std::array<std::vector<double>, 3>, 3> g_;

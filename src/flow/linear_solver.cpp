@@ -51,6 +51,15 @@ void LinearSolver::set_matrix(const SparseRows& m) {
                                  settings_.max_iterations),
                 "KSPSetTolerances");
     petsc_check(KSPSetInitialGuessNonzero(s.ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+    // Converge on the true residual: GMRES and BiCGStab preconditioned from the right test the
+    // unpreconditioned norm. With left preconditioning (PETSc's default) the test is on the
+    // preconditioned residual, which BoomerAMG on a pinned Neumann pressure matrix can make
+    // small while the true residual is not (measured: one iteration, 1e-4 errors next to the
+    // pinned point).
+    if (settings_.ksp == "gmres" || settings_.ksp == "fgmres" || settings_.ksp == "bcgs") {
+      petsc_check(KSPSetPCSide(s.ksp, PC_RIGHT), "KSPSetPCSide");
+      petsc_check(KSPSetNormType(s.ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    }
     petsc_check(KSPSetOptionsPrefix(s.ksp, (name_ + "_").c_str()), "KSPSetOptionsPrefix");
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
     s.ptr = m.ptr();

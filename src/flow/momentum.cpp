@@ -143,7 +143,7 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
   // (Projection::balance_outflow): u_b = extrapolation + shift n, so `diag * shift n_c` joins the
   // right-hand side of a row whose u_b coefficient is diag.
   const double shift = bp.extrapolated && bp.pressure == PressureCondition::Neumann
-                           ? in.outflow_shift * bp.normal[c]
+                           ? in.outflow_shift * (geo_.rotation() * bp.normal)[c]
                            : 0.0;
   const double zg = n2 >= 0 ? 1.5 : 1.0;  // u_b coefficient of zero_gradient(1)
   switch (bc.kind) {
@@ -179,6 +179,10 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
       rhs = inflow ? value[c] : zg * shift;
       return;
     }
+    case grid::BoundaryKind::Wall:
+      // a wall moves with the grid; its `velocity` is relative to it
+      dirichlet(value[c] + (in.grid_velocity ? (*in.grid_velocity)[uz(c)][n] : 0.0));
+      return;
     default: dirichlet(value[c]); return;
   }
 }

@@ -29,6 +29,8 @@ struct MomentumInputs {
   /// Normal velocity added to extrapolated zero-gradient-pressure boundary points so that the
   /// outflow balances the inflow (Projection::balance_outflow) [m/s].
   double outflow_shift = 0.0;
+  /// Grid velocity per point on a moving grid (null: static); walls move with it.
+  const std::array<std::vector<double>, 3>* grid_velocity = nullptr;
 };
 
 struct ComponentState {

@@ -14,9 +14,16 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
                        LinearSolverSettings settings)
     : geo_(geometry), bcs_(boundaries), solver_("pressure", std::move(settings)) {
   dp_.assign(geo_.layout().size(), 0.0);
+  // Without a boundary that fixes the pressure, the correction's interior equations form a
+  // pure Neumann problem (no boundary face carries p'), singular up to a constant: p' is held
+  // at zero at the first interior point, whose continuity equation then follows from the
+  // others and the (balanced) boundary fluxes. Holding a boundary point instead does not fix
+  // the interior level, and the free constant then shows as a spurious gradient next to that
+  // point (measured on a ring: outer iterations that never converge).
   if (!bcs_.pressure_fixed()) {
-    for (const auto& bp : bcs_.points()) {
-      pinned_ = static_cast<long>(bp.node);
+    for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
+      if (bcs_.is_boundary(q)) continue;
+      pinned_ = static_cast<long>(q);
       break;
     }
   }
@@ -44,7 +51,8 @@ double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
   const double delta = -net / balance_area_;
   for (const auto& bp : bcs_.points()) {
     if (!bp.extrapolated || bp.pressure != PressureCondition::Neumann) continue;
-    for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] += delta * bp.normal[c];
+    const Eigen::Vector3d n = geo_.rotation() * bp.normal;  // the normal where the grid is now
+    for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] += delta * n[c];
   }
   return delta;
 }
@@ -77,9 +85,13 @@ void Projection::build_matrix() {
     if (bcs_.is_boundary(q)) {
       const auto& bp = bcs_.points()[uz(bcs_.point_of(q))];
       matrix_.add(static_cast<long>(q), 1.0);
-      if (bp.pressure == PressureCondition::Neumann && static_cast<long>(q) != pinned_) {
+      if (bp.pressure == PressureCondition::Neumann) {
         matrix_.add(lay.neighbour(ijk, bp.direction, bp.inward), -1.0);
       }
+      continue;
+    }
+    if (static_cast<long>(q) == pinned_) {
+      matrix_.add(static_cast<long>(q), 1.0);
       continue;
     }
     for (int d = 0; d < 3; ++d) {
@@ -179,7 +191,15 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
         const double mean = 0.5 * (contravariant(u, d, q) + contravariant(u, d, m));
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
         switch (face_kind(m)) {
-          case Face::Fixed: flux = contravariant(u, d, m); break;
+          case Face::Fixed:
+            // m's velocity through the face's metrics (the mean of the two nodes', as the
+            // interior faces have): a uniform stream then passes every cell unchanged (the
+            // discrete GCL), where m's own metrics would feed a boundary cell the flux of the
+            // boundary's larger (or smaller) section.
+            flux = 0.0;
+            for (int c = 0; c < 3; ++c)
+              flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * u[static_cast<std::size_t>(c)][m];
+            break;
           case Face::FixedDirichlet: flux = mean; break;
           case Face::Open:
             flux = mean + a * (0.5 * (normal_gradient(p, d, q) + extrapolated_gradient(p, m, d)) -
@@ -203,6 +223,7 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
   const std::size_t n = lay.size();
   auto rhs = divergence(u, p, a);
   for (auto& r : rhs) r = -r / a;
+  if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);
   const auto result = solver_.solve(rhs, dp_);
   for (std::size_t q = 0; q < n; ++q) {

@@ -55,7 +55,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
         ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
         ijk[static_cast<std::size_t>(t1)] = w;
         ijk[static_cast<std::size_t>(t2)] = v;
-        s.x.push_back(block.point(ijk[0], ijk[1], ijk[2]));
+        s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2])));
         // The stored point (periodic planes map back to plane 0).
         const auto q = static_cast<std::size_t>(lay.offset({0, 0, 0}, ijk));
         s.p.push_back(spec.rho * p[q]);
@@ -73,7 +73,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
     // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
     // rejects other grids); the fluid lies toward increasing xi^d on a min face.
     const double into_fluid = (max_face ? -1.0 : 1.0) * (d == 1 ? -1.0 : 1.0);
-    total += forces::integrate(s, into_fluid > 0 ? 1 : -1, spec.centre);
+    total += forces::integrate(s, into_fluid > 0 ? 1 : -1, solver.moved(spec.centre));
   }
   return total;
 }

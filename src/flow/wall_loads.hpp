@@ -16,9 +16,11 @@
 namespace carena::flow {
 
 struct WallLoadsSpec {
-  std::vector<std::string> patches;                  ///< wall patch names; empty: every wall patch
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< moment reference point
-  double rho = 1.0;                                  ///< density (p and nu are kinematic)
+  std::vector<std::string> patches;  ///< wall patch names; empty: every wall patch
+  /// Moment reference point, where it is when the block is as built: on a moving grid it moves
+  /// with the grid (a body-fixed point).
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double rho = 1.0;  ///< density (p and nu are kinematic)
 };
 
 /// Loads on the body (force of the fluid on the walls), summed over the chosen patches. Throws
