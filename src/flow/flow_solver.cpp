@@ -146,11 +146,12 @@ void FlowSolver::solve_pressure() {
   // absorb (docs/numerics.md).
   const double a = rc_dt_ / 1.5;
   inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
-  const auto div = projection_->divergence(u_, p_, a);
+  auto div = projection_->divergence(u_, p_, a);
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
   report_.continuity_residual = mx;
-  const auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt);
+  const auto r =
+      projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt, std::move(div));
   report_.pressure_iterations = r.iterations;
 }
 

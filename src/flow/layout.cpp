@@ -41,27 +41,6 @@ std::array<int, 3> Layout::ijk(std::size_t index) const {
           static_cast<int>(index / (ni * nj))};
 }
 
-long Layout::offset(const std::array<int, 3>& p, const std::array<int, 3>& off) const {
-  std::array<int, 3> q{};
-  for (std::size_t d = 0; d < 3; ++d) {
-    int v = p[d] + off[d];
-    if (periodic_[d]) {
-      v %= n_[d];
-      if (v < 0) v += n_[d];
-    } else if (v < 0 || v >= n_[d]) {
-      return -1;
-    }
-    q[d] = v;
-  }
-  return static_cast<long>(index(q[0], q[1], q[2]));
-}
-
-long Layout::neighbour(const std::array<int, 3>& p, int d, int off) const {
-  std::array<int, 3> o{0, 0, 0};
-  o[static_cast<std::size_t>(d)] = off;
-  return offset(p, o);
-}
-
 bool Layout::on_boundary(const std::array<int, 3>& p) const {
   for (std::size_t d = 0; d < 3; ++d) {
     if (!periodic_[d] && (p[d] == 0 || p[d] == n_[d] - 1)) return true;

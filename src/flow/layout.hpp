@@ -32,9 +32,24 @@ class Layout {
   std::array<int, 3> ijk(std::size_t index) const;
 
   /// The stored index of (ijk + offset * e_d), wrapping periodic directions; -1 if outside.
-  long neighbour(const std::array<int, 3>& ijk, int d, int offset) const;
+  /// Inline: the solver's stencils call it several times per point and term.
+  long neighbour(const std::array<int, 3>& ijk, int d, int offset) const {
+    const auto ud = static_cast<std::size_t>(d);
+    const int v = wrap(ud, ijk[ud] + offset);
+    if (v < 0) return -1;
+    std::array<int, 3> q = ijk;
+    q[ud] = v;
+    return static_cast<long>(index(q[0], q[1], q[2]));
+  }
   /// A general offset in several directions at once; -1 if outside.
-  long offset(const std::array<int, 3>& ijk, const std::array<int, 3>& off) const;
+  long offset(const std::array<int, 3>& ijk, const std::array<int, 3>& off) const {
+    std::array<int, 3> q{};
+    for (std::size_t d = 0; d < 3; ++d) {
+      q[d] = wrap(d, ijk[d] + off[d]);
+      if (q[d] < 0) return -1;
+    }
+    return static_cast<long>(index(q[0], q[1], q[2]));
+  }
   /// Whether a point lies on a non-periodic block face.
   bool on_boundary(const std::array<int, 3>& ijk) const;
   /// How many points exist on the side `sign` (+1/-1) of ijk in direction d (large if periodic).
@@ -47,6 +62,13 @@ class Layout {
   const Eigen::Vector3d& period(int d) const { return period_[static_cast<std::size_t>(d)]; }
 
  private:
+  /// Plane v in direction d, wrapped if periodic; -1 outside a non-periodic direction.
+  int wrap(std::size_t d, int v) const {
+    if (v >= 0 && v < n_[d]) return v;
+    if (!periodic_[d]) return -1;
+    v %= n_[d];
+    return v < 0 ? v + n_[d] : v;
+  }
   std::array<int, 3> n_{0, 0, 0};
   std::array<bool, 3> periodic_{false, false, false};
   std::array<Eigen::Vector3d, 3> period_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),

@@ -76,6 +76,7 @@ void MomentumAssembler::interior_row(const MomentumInputs& in, int c, const Comp
     // pressure gradient, central
     const auto up = uz(lay.neighbour(p, j, 1)), dn = uz(lay.neighbour(p, j, -1));
     rhs -= jinv * geo_.b(j, c)[n] * 0.5 * (pr[up] - pr[dn]);
+    if (!a.rows) continue;  // right-hand side only: the operator's entries are not wanted
     // convection: both biased stencils always enter, so the pattern does not change
     const double u = (*in.contravariant)[static_cast<std::size_t>(j)][n];
     const int rm = lay.room(p, j, -1), rp = lay.room(p, j, 1);

@@ -62,18 +62,6 @@ double Projection::contravariant(const std::array<std::vector<double>, 3>& u, in
   return geo_.b(d, 0)[q] * u[0][q] + geo_.b(d, 1)[q] * u[1][q] + geo_.b(d, 2)[q] * u[2][q];
 }
 
-// G_d = g^{dl} dp/dxi^l at an interior point, central differences.
-double Projection::normal_gradient(const std::vector<double>& p, int d, std::size_t q) const {
-  const Layout& lay = geo_.layout();
-  const auto ijk = lay.ijk(q);
-  double s = 0.0;
-  for (int l = 0; l < 3; ++l) {
-    const auto up = uz(lay.neighbour(ijk, l, 1)), dn = uz(lay.neighbour(ijk, l, -1));
-    s += geo_.g(d, l)[q] * 0.5 * (p[up] - p[dn]);
-  }
-  return s;
-}
-
 void Projection::build_matrix() {
   // Rows of -L (positive diagonal); L is the face-flux Laplacian of the correction.
   const Layout& lay = geo_.layout();
@@ -149,21 +137,32 @@ Eigen::Vector3d Projection::nodal_gradient(const std::vector<double>& p, std::si
   return v / geo_.jacobian()[r];
 }
 
-double Projection::face_gradient(const std::vector<double>& p, std::size_t q, std::size_t m, int d,
-                                 int s) const {
-  const Layout& lay = geo_.layout();
-  const auto ijk = lay.ijk(q);
-  const auto mijk = lay.ijk(m);
+double Projection::face_gradient(const std::vector<double>& p, const Differences& central,
+                                 std::size_t q, std::size_t m, int d, int s) const {
   const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
   double face = gf * static_cast<double>(s) * (p[m] - p[q]);
   for (int l = 0; l < 3; ++l) {
     if (l == d) continue;
     const double gl = 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
-    const double dq = 0.5 * (p[uz(lay.neighbour(ijk, l, 1))] - p[uz(lay.neighbour(ijk, l, -1))]);
-    const double dm = 0.5 * (p[uz(lay.neighbour(mijk, l, 1))] - p[uz(lay.neighbour(mijk, l, -1))]);
-    face += gl * 0.5 * (dq + dm);
+    face += gl * 0.5 * (central[uz(l)][q] + central[uz(l)][m]);
   }
   return face;
+}
+
+Projection::Differences Projection::central_differences(const std::vector<double>& p) const {
+  const Layout& lay = geo_.layout();
+  const std::size_t n = lay.size();
+  Differences out;
+  for (int l = 0; l < 3; ++l) {
+    auto& o = out[uz(l)];
+    o.assign(n, 0.0);
+    for (std::size_t q = 0; q < n; ++q) {
+      const auto ijk = lay.ijk(q);
+      const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
+      if (up >= 0 && dn >= 0) o[q] = 0.5 * (p[uz(up)] - p[uz(dn)]);
+    }
+  }
+  return out;
 }
 
 double Projection::extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const {
@@ -181,14 +180,31 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
                                            const std::vector<double>& p, double a) const {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
+  // Nodal fluxes U^d = b^d . u everywhere, central differences of p and the nodal gradients
+  // G_d = g^{dl} D_l p at interior points, once.
+  const Differences central = central_differences(p);
+  std::array<std::vector<double>, 3> flux_at, grad_at;
+  for (int d = 0; d < 3; ++d) {
+    auto& f = flux_at[uz(d)];
+    auto& g = grad_at[uz(d)];
+    f.resize(n);
+    g.assign(n, 0.0);
+    for (std::size_t q = 0; q < n; ++q) {
+      f[q] = contravariant(u, d, q);
+      if (bcs_.is_boundary(q)) continue;
+      for (int l = 0; l < 3; ++l) g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
+    }
+  }
   std::vector<double> div(n, 0.0);
   for (std::size_t q = 0; q < n; ++q) {
     if (bcs_.is_boundary(q)) continue;
     const auto ijk = lay.ijk(q);
     for (int d = 0; d < 3; ++d) {
+      const auto& f = flux_at[uz(d)];
+      const auto& g = grad_at[uz(d)];
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
-        const double mean = 0.5 * (contravariant(u, d, q) + contravariant(u, d, m));
+        const double mean = 0.5 * (f[q] + f[m]);
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
         switch (face_kind(m)) {
           case Face::Fixed:
@@ -202,12 +218,11 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             break;
           case Face::FixedDirichlet: flux = mean; break;
           case Face::Open:
-            flux = mean + a * (0.5 * (normal_gradient(p, d, q) + extrapolated_gradient(p, m, d)) -
-                               face_gradient(p, q, m, d, s));
+            flux = mean + a * (0.5 * (g[q] + extrapolated_gradient(p, m, d)) -
+                               face_gradient(p, central, q, m, d, s));
             break;
           case Face::Interior:
-            flux = mean + a * (0.5 * (normal_gradient(p, d, q) + normal_gradient(p, d, m)) -
-                               face_gradient(p, q, m, d, s));
+            flux = mean + a * (0.5 * (g[q] + g[m]) - face_gradient(p, central, q, m, d, s));
             break;
         }
         div[q] += static_cast<double>(s) * flux;
@@ -218,10 +233,11 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
 }
 
 LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std::vector<double>& p,
-                                      double a, double time, double g0_over_dt) {
+                                      double a, double time, double g0_over_dt,
+                                      std::vector<double> div) {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
-  auto rhs = divergence(u, p, a);
+  auto rhs = div.empty() ? divergence(u, p, a) : std::move(div);
   for (auto& r : rhs) r = -r / a;
   if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);

@@ -40,9 +40,10 @@ class Projection {
   double balance_outflow(std::array<std::vector<double>, 3>& u, const std::vector<double>& p,
                          double a) const;
   /// Solves for p' and corrects u and p in place; returns the linear solve's result.
-  /// `g0_over_dt` (BDF coefficient over the step) sets how convective outflow points respond.
+  /// `g0_over_dt` (BDF coefficient over the step) sets how convective outflow points respond;
+  /// `div` is divergence(u, p, a) when the caller has it already (computed here when empty).
   LinearSolveResult project(std::array<std::vector<double>, 3>& u, std::vector<double>& p, double a,
-                            double time, double g0_over_dt);
+                            double time, double g0_over_dt, std::vector<double> div = {});
   /// Sets boundary pressures from their conditions (Dirichlet value or zero normal gradient).
   void apply_pressure_boundaries(std::vector<double>& p, double time) const;
   /// The last correction p'.
@@ -58,14 +59,17 @@ class Projection {
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).
   Eigen::Vector3d nodal_gradient(const std::vector<double>& p, std::size_t r) const;
-  /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d.
-  double face_gradient(const std::vector<double>& p, std::size_t q, std::size_t m, int d,
-                       int s) const;
+  /// Central differences 0.5 (p(+e_l) - p(-e_l)) per direction, zero where a side is missing.
+  using Differences = std::array<std::vector<double>, 3>;
+  Differences central_differences(const std::vector<double>& p) const;
+  /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d (tangential
+  /// parts from the central differences).
+  double face_gradient(const std::vector<double>& p, const Differences& central, std::size_t q,
+                       std::size_t m, int d, int s) const;
   /// b^d(m) . (w1 grad p(n1) + w2 grad p(n2)) at an open boundary point m.
   double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
-  double normal_gradient(const std::vector<double>& p, int d, std::size_t q) const;
   const Geometry& geo_;
   const BoundaryMap& bcs_;
   SparseRows matrix_;

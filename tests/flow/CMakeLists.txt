@@ -18,3 +18,8 @@ add_test(NAME flow.generated_ogrid_runs
     --output ${PROJECT_BINARY_DIR}/test-output/ogrid_smoke --overwrite)
 set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "done in" ENVIRONMENT "${_flow_env}")
+
+# Cylinder at Re 100 end to end (cases/cylinder_re100*.toml); the full form runs five grids
+# and steps plus the towed twin (about an hour on one core).
+carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
+  PARTS core grid io forces flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})

@@ -1,0 +1,123 @@
+// Circular cylinder at Re 100 (cases/cylinder_re100.toml and its towed twin
+// cylinder_re100_moving.toml) run end to end through `carena run`; the shedding figures come
+// from summary.json.
+// Reference: Williamson (1989), J. Fluid Mech. 206, 579-627: St = 0.164 for parallel shedding
+// at Re 100; the bands for two-dimensional computations: mean Cd 1.31 to 1.37, lift
+// amplitude 0.30 to 0.35.
+//
+// Full form (CARENA_VALIDATE_FULL=1): the shipped case (129 x 97 points, dt = 0.05, t = 150)
+// within the bands (St within 2 % of 0.164); grids 65 x 49 and 97 x 73 and steps 0.1 and
+// 0.025 showing that St and Cd converge (successive changes shrink); the towed grid within
+// 0.5 % of the fixed one.
+//
+// Short form (CI): 65 x 49 points (h twice the shipped grid's), t = 100, figures from t = 60
+// (six cycles). Measured there: St 0.1565 (-4.5 %), Cd 1.269, lift 0.264, against 0.1640,
+// 1.323, 0.313 on the shipped grid: a coarse grid sheds later, slower and weaker. The short
+// bands are the measured values +- 1.5x the coarse grid's departure from the shipped grid's
+// figures (St within 7 % of 0.164, Cd 1.21 to 1.41, lift 0.19 to 0.39), tight enough to fail
+// on the flaws this case caught (boundary cells fed too much inflow: Cd 1.48, St 0.175). The
+// towed-grid comparison is the issue's, 0.5 %, on the coarse grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "core/runner.hpp"
+#include "support/validation.hpp"
+
+namespace carena {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Shedding {
+  double strouhal = 0.0, drag = 0.0, lift = 0.0;
+};
+
+double summary_value(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": \\{\"value\": ([-+0-9.eE]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << "summary.json has no " << key;
+    return std::nan("");
+  }
+  return std::stod(m[1].str());
+}
+
+Shedding run(const std::string& case_name, const std::string& tag,
+             std::vector<std::string> overrides) {
+  RunOptions o;
+  o.case_file = fs::path(CARENA_SOURCE_DIR) / "cases" / case_name;
+  o.output = fs::path(CARENA_BINARY_DIR) / "test-output" / "cylinder" / tag;
+  o.overwrite = true;
+  o.overrides = std::move(overrides);
+  const fs::path dir = run_case(o);
+  std::ifstream in(dir / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Shedding s{summary_value(json, "strouhal"), summary_value(json, "mean_drag_coefficient"),
+             summary_value(json, "lift_amplitude")};
+  std::printf("%s: St %.4f, mean Cd %.4f, lift amplitude %.4f\n", tag.c_str(), s.strouhal, s.drag,
+              s.lift);
+  return s;
+}
+
+const std::vector<std::string> kCoarse = {"grid.ogrid.ni=65", "grid.ogrid.nj=49",
+                                          "grid.ogrid.first_spacing=0.02 m"};
+const std::vector<std::string> kMedium = {"grid.ogrid.ni=97", "grid.ogrid.nj=73",
+                                          "grid.ogrid.first_spacing=0.01333 m"};
+
+std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(FlowCylinder, Re100SheddingAgainstWilliamson1989) {
+  if (!testing::full_validation()) {
+    const auto shortened = plus(kCoarse, {"flow.t_end=100", "flow.forces.average_from=60 s"});
+    const Shedding fixed = run("cylinder_re100.toml", "short_fixed", shortened);
+    EXPECT_NEAR(fixed.strouhal, 0.164, 0.07 * 0.164);
+    EXPECT_GT(fixed.drag, 1.21);
+    EXPECT_LT(fixed.drag, 1.41);
+    EXPECT_GT(fixed.lift, 0.19);
+    EXPECT_LT(fixed.lift, 0.39);
+    const Shedding towed = run("cylinder_re100_moving.toml", "short_towed", shortened);
+    EXPECT_NEAR(towed.strouhal, fixed.strouhal, 0.005 * fixed.strouhal);
+    EXPECT_NEAR(towed.drag, fixed.drag, 0.005 * fixed.drag);
+    return;
+  }
+  const Shedding fine = run("cylinder_re100.toml", "g129_dt05", {});
+  EXPECT_NEAR(fine.strouhal, 0.164, 0.02 * 0.164);
+  EXPECT_GE(fine.drag, 1.31);
+  EXPECT_LE(fine.drag, 1.37);
+  EXPECT_GE(fine.lift, 0.30);
+  EXPECT_LE(fine.lift, 0.35);
+  // Grid refinement at dt = 0.05: successive changes shrink (convergence, ratio < 1).
+  const Shedding coarse = run("cylinder_re100.toml", "g65_dt05", kCoarse);
+  const Shedding medium = run("cylinder_re100.toml", "g97_dt05", kMedium);
+  for (const auto& [name, c, m, f] :
+       {std::tuple{"St", coarse.strouhal, medium.strouhal, fine.strouhal},
+        std::tuple{"Cd", coarse.drag, medium.drag, fine.drag}}) {
+    SCOPED_TRACE(name);
+    EXPECT_LT(std::abs(f - m), std::abs(m - c));
+  }
+  // Time-step refinement on the shipped grid: dt = 0.1, 0.05, 0.025.
+  const Shedding slow = run("cylinder_re100.toml", "g129_dt10", {"flow.dt=0.1"});
+  const Shedding quick =
+      run("cylinder_re100.toml", "g129_dt025", {"flow.dt=0.025", "flow.forces.interval=4"});
+  for (const auto& [name, c, m, f] :
+       {std::tuple{"St", slow.strouhal, fine.strouhal, quick.strouhal},
+        std::tuple{"Cd", slow.drag, fine.drag, quick.drag}}) {
+    SCOPED_TRACE(name);
+    EXPECT_LT(std::abs(f - m), std::abs(m - c) + 1e-3 * std::abs(f));
+  }
+  const Shedding towed = run("cylinder_re100_moving.toml", "g129_towed", {});
+  EXPECT_NEAR(towed.strouhal, fine.strouhal, 0.005 * fine.strouhal);
+  EXPECT_NEAR(towed.drag, fine.drag, 0.005 * fine.drag);
+}
+
+}  // namespace
+}  // namespace carena
