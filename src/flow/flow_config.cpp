@@ -91,6 +91,14 @@ const bool declared = [] {
             .add(KeySpec::reals("centre", {0.0, 0.0, 0.0}, "m",
                                 "rotation centre c at t = 0 (it moves with V)")
                      .length(3)));
+  r.add(SectionSchema("flow.checkpoint",
+                      "HDF5 checkpoints in <output>/checkpoints (atomic; `carena run --resume` "
+                      "continues from the newest readable one)")
+            .add(KeySpec::integer("interval", 0,
+                                  "steps between checkpoints, and one at the end (0: none)")
+                     .range(0, 1e9))
+            .add(KeySpec::integer("keep_last", 3, "checkpoints kept (older ones are removed)")
+                     .range(1, 1000)));
   r.add(SectionSchema("flow.initial",
                       "Initial field: a uniform velocity plus an optional Lamb-Oseen vortex "
                       "(axis along z), e.g. to break a wake's symmetry")
@@ -236,6 +244,9 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.settings.motion.velocity = {mv[0], mv[1], mv[2]};
   spec.settings.motion.angular_velocity = {mw[0], mw[1], mw[2]};
   spec.settings.motion.centre = {mc[0], mc[1], mc[2]};
+  Section ck = config.section("flow.checkpoint");
+  spec.checkpoint_interval = ck.integer32("interval");
+  spec.checkpoint_keep = ck.integer32("keep_last");
   Section in = config.section("flow.initial");
   const auto iv = in.reals("velocity");
   spec.initial.velocity = {iv[0], iv[1], iv[2]};

@@ -58,6 +58,8 @@ struct FlowCaseSpec {
   CavityCheckSpec cavity;
   ForcesSpec forces;
   InitialSpec initial;
+  int checkpoint_interval = 0;  ///< steps between checkpoints (0: none)
+  int checkpoint_keep = 3;      ///< how many checkpoints are kept
 };
 
 /// Reads and checks the flow sections; throws carena::InputError naming file and line.

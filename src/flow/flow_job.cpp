@@ -6,9 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <string>
 
 #include "core/case.hpp"
+#include "core/error.hpp"
 #include "core/job.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
@@ -21,6 +25,8 @@
 #include "flow/flow_solver.hpp"
 #include "forces/shedding.hpp"
 #include "grid/grid_case.hpp"
+#include "io/checkpoint.hpp"
+#include "io/checkpoint_folder.hpp"
 #include "io/csv_writer.hpp"
 #include "io/plot.hpp"
 #include "io/vtk_writer.hpp"
@@ -28,6 +34,8 @@
 namespace carena::flow {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 class FlowJob : public Job {
  public:
@@ -60,16 +68,21 @@ class FlowJob : public Job {
   void run(RunContext& ctx) override {
     const InitialSpec init = spec_.initial;
     solver_->set_initial([init](const Eigen::Vector3d& x, double) { return init.at(x); }, {}, 0.0);
-    io::CsvWriter history(ctx.output / "residuals.csv", {{"step", "-"},
-                                                         {"t", "s"},
-                                                         {"outer", "-"},
-                                                         {"momentum residual", "-"},
-                                                         {"continuity residual", "m^3/s"},
-                                                         {"momentum iterations", "-"},
-                                                         {"pressure iterations", "-"},
-                                                         {"max velocity change", "m/s"},
-                                                         {"dt", "s"},
-                                                         {"CFL", "-"}});
+    const fs::path checkpoints = ctx.output / "checkpoints";
+    if (ctx.resume) resume(ctx, checkpoints);
+    const double t_start = solver_->time();
+    io::CsvWriter history(ctx.output / "residuals.csv",
+                          {{"step", "-"},
+                           {"t", "s"},
+                           {"outer", "-"},
+                           {"momentum residual", "-"},
+                           {"continuity residual", "m^3/s"},
+                           {"momentum iterations", "-"},
+                           {"pressure iterations", "-"},
+                           {"max velocity change", "m/s"},
+                           {"dt", "s"},
+                           {"CFL", "-"}},
+                          ctx.resume);
     io::VtkWriter vtk(ctx.output, "fields", ctx.resume);
     std::unique_ptr<io::CsvWriter> forces_csv;
     if (spec_.forces.enabled) {
@@ -79,9 +92,9 @@ class FlowJob : public Job {
           for (const char* axis : {"x", "y", "z"})
             cols.push_back({fmt::format("{}{} {}", what, axis, part), *what == 'F' ? "N" : "N m"});
       for (const char* c : {"Cx", "Cy", "Cz"}) cols.push_back({c, "-"});
-      forces_csv = std::make_unique<io::CsvWriter>(ctx.output / "forces.csv", cols);
+      forces_csv = std::make_unique<io::CsvWriter>(ctx.output / "forces.csv", cols, ctx.resume);
     }
-    Progress progress(0.0, spec_.t_end);
+    Progress progress(t_start, spec_.t_end);
     std::array<std::vector<double>, 3> before;
     double change = 0.0, max_cfl = 0.0, dt_min = 1e300, dt_max = 0.0, last_dt = 0.0;
     long step = 0;
@@ -109,20 +122,24 @@ class FlowJob : public Job {
                        {"div", r.continuity_residual},
                        {"du", change},
                        {"CFL", r.cfl}});
-      if (forces_csv && step % spec_.forces.interval == 0) record_forces(*forces_csv, r);
-      if (spec_.output_interval > 0 && step % spec_.output_interval == 0) write_fields(vtk);
+      if (forces_csv && r.step % spec_.forces.interval == 0) record_forces(*forces_csv, r);
+      if (spec_.output_interval > 0 && r.step % spec_.output_interval == 0) write_fields(vtk);
+      if (spec_.checkpoint_interval > 0 && r.step % spec_.checkpoint_interval == 0)
+        write_checkpoint(checkpoints);
       if (spec_.steady_tolerance > 0.0 && change / r.dt < spec_.steady_tolerance) {
         log().info("steady state at step {} (du/dt = {:.3e})", r.step, change / r.dt);
         break;
       }
     }
     write_fields(vtk);
+    if (spec_.checkpoint_interval > 0) write_checkpoint(checkpoints);  // the final state
     for (const auto& [name, rec] : solver_->timers().records()) ctx.timers.add(name, rec.seconds);
     ctx.summary.set("steps", static_cast<double>(solver_->steps()), "-", "time steps taken");
     ctx.summary.set("time", solver_->time(), "s", "simulated time reached");
+    const long taken = std::max(1L, step - 1);
     ctx.summary.set("mean_outer_iterations",
-                    static_cast<double>(outer_total) / static_cast<double>(solver_->steps()), "-",
-                    "non-linear iterations per time step");
+                    static_cast<double>(outer_total) / static_cast<double>(taken), "-",
+                    "non-linear iterations per time step (of this run, when resumed)");
     ctx.summary.set("final_velocity_change", change, "m/s", "max |du| over the last step");
     ctx.summary.set("max_cfl", max_cfl, "-", "largest Courant number of a step");
     ctx.summary.set("dt_min", dt_min < 1e300 ? dt_min : last_dt, "s",
@@ -138,6 +155,72 @@ class FlowJob : public Job {
   }
 
  private:
+  /// The settings the saved state depends on (a restart may change t_end and output intervals).
+  std::string state_hash() const {
+    const FlowSettings& f = spec_.settings;
+    const auto& b = grid_.blocks[0];
+    std::string text =
+        fmt::format("grid {} {} {} {} nu {} dt {} cfl {} scheme {} rc {}", b.name(), b.ni(), b.nj(),
+                    b.nk(), f.nu, f.dt, f.cfl, static_cast<int>(f.scheme), f.rhie_chow_dt);
+    for (const BoundaryCondition& bc : spec_.boundaries)
+      text += fmt::format(" {}:{}", bc.patch, grid::to_string(bc.kind));
+    for (const Eigen::Vector3d* v :
+         {&f.motion.velocity, &f.motion.angular_velocity, &f.motion.centre})
+      text += fmt::format(" {} {} {}", v->x(), v->y(), v->z());
+    return io::checkpoint_hash(text);
+  }
+
+  void write_checkpoint(const fs::path& folder) {
+    io::Checkpoint ck(solver_->steps(), solver_->time(), state_hash());
+    solver_->save(ck);
+    ck.put("job/force_t", {history_t_.size()}, history_t_);
+    std::vector<double> f;
+    for (const Eigen::Vector3d& v : history_f_) f.insert(f.end(), {v.x(), v.y(), v.z()});
+    ck.put("job/force_f", {history_f_.size(), 3}, std::move(f));
+    io::write_checkpoint(folder, ck, {.keep_last = spec_.checkpoint_keep});
+  }
+
+  /// Continues from the newest readable checkpoint: the solver state, the force history, and
+  /// the CSV histories cut back to its step (rows written after it belong to the lost part).
+  void resume(RunContext& ctx, const fs::path& folder) {
+    if (!fs::is_directory(folder))
+      throw Error(
+          fmt::format("--resume: {} has no checkpoints folder ({}); the run that wrote "
+                      "it needs [flow.checkpoint] interval > 0",
+                      ctx.output.string(), folder.string()));
+    const auto ck = io::read_latest_checkpoint(folder);
+    if (!ck) throw Error(fmt::format("--resume: no usable checkpoint in {}", folder.string()));
+    ck->require_config_hash(state_hash());
+    solver_->restore(*ck);
+    history_t_ = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
+    const auto& f = ck->reals("job/force_f", {history_t_.size(), 3});
+    history_f_.clear();
+    for (std::size_t k = 0; k < history_t_.size(); ++k)
+      history_f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+    for (const char* csv : {"residuals.csv", "forces.csv"})
+      cut_history(ctx.output / csv, solver_->steps());
+    log().info("resuming at step {} (t = {}) from {}", solver_->steps(), solver_->time(),
+               ck->source().string());
+  }
+
+  /// Keeps the header and the rows of steps up to `last` (first column) of a CSV history.
+  static void cut_history(const fs::path& file, long last) {
+    if (!fs::exists(file)) return;
+    std::ifstream in(file);
+    std::string line, kept;
+    bool header = true;
+    while (std::getline(in, line)) {
+      if (header ||
+          (!line.empty() && std::stod(line.substr(0, line.find(','))) <= static_cast<double>(last)))
+        kept += line + "\n";
+      header = false;
+    }
+    in.close();
+    const fs::path tmp = file.string() + ".tmp";
+    std::ofstream(tmp, std::ios::trunc) << kept;
+    fs::rename(tmp, file);
+  }
+
   void write_fields(io::VtkWriter& vtk) {
     const auto& lay = solver_->layout();
     const auto& block = grid_.blocks[0];

@@ -88,6 +88,35 @@ void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunctio
   step_ = 0;
 }
 
+void FlowSolver::save(io::Checkpoint& ck) const {
+  const std::size_t n = geo_.layout().size();
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::string axis(1, static_cast<char>('x' + static_cast<int>(c)));
+    ck.put("flow/u_" + axis, {n}, u_[c]);
+    ck.put("flow/u_previous_" + axis, {n}, u_old_[c]);
+  }
+  ck.put("flow/p", {n}, p_);
+  ck.put("flow/scalars", {4}, std::vector<double>{time_, last_dt_, rc_dt_, inputs_.outflow_shift});
+  ck.put("flow/step", {1}, std::vector<std::int64_t>{step_});
+}
+
+void FlowSolver::restore(const io::Checkpoint& ck) {
+  const std::size_t n = geo_.layout().size();
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::string axis(1, static_cast<char>('x' + static_cast<int>(c)));
+    u_[c] = ck.reals("flow/u_" + axis, {n});
+    u_old_[c] = ck.reals("flow/u_previous_" + axis, {n});
+  }
+  p_ = ck.reals("flow/p", {n});
+  const auto& sc = ck.reals("flow/scalars", {4});
+  time_ = sc[0];
+  last_dt_ = sc[1];
+  rc_dt_ = sc[2];
+  inputs_.outflow_shift = sc[3];
+  step_ = static_cast<long>(ck.integers("flow/step", {1})[0]);
+  place_grid(time_);
+}
+
 void FlowSolver::update_contravariant() {
   // The convecting velocity relative to the grid, U^j / J = b^j . (u - xdot) / J.
   const std::size_t n = geo_.layout().size();

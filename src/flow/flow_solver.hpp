@@ -20,6 +20,7 @@
 #include "flow/linear_solver.hpp"
 #include "flow/momentum.hpp"
 #include "flow/projection.hpp"
+#include "io/checkpoint.hpp"
 
 namespace carena::flow {
 
@@ -88,6 +89,15 @@ class FlowSolver {
   void set_source_function(VectorFunction source) { source_function_ = std::move(source); }
   /// Per-point momentum source S_c (e.g. propeller body force), added to the function's.
   std::array<std::vector<double>, 3>& source() { return source_; }
+
+  /// Everything the next step depends on (fields at the two last time levels, the last step,
+  /// the Rhie-Chow time scale, the outflow shift, step and time), so that a run restored from
+  /// it continues exactly as the uninterrupted one. Arrays are "flow/<name>" of the stored
+  /// points.
+  void save(io::Checkpoint& checkpoint) const;
+  /// Restores what save() wrote; carena::Error naming the file and dataset when one is missing
+  /// or has another size (a different grid).
+  void restore(const io::Checkpoint& checkpoint);
 
   /// One time step of at most `dt_limit` (a run ending at a given time passes what is left).
   StepReport step(double dt_limit = std::numeric_limits<double>::infinity());

@@ -23,3 +23,9 @@ set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
 # and steps plus the towed twin (about an hour on one core).
 carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
   PARTS core grid io forces flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+
+# Checkpoint, SIGKILL and --resume of the flow job through the carena executable.
+carena_add_gtest(test_flow_restart LABELS regression SOURCES test_flow_restart.cpp
+  PARTS core grid io TIMEOUT 600 ENVIRONMENT ${_flow_env})
+target_compile_definitions(test_flow_restart PRIVATE CARENA_EXECUTABLE="$<TARGET_FILE:carena>")
+add_dependencies(test_flow_restart carena)
