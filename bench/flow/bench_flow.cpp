@@ -1,0 +1,80 @@
+// Cost of the flow solver per grid point and time step against grid size (issue 3: from about
+// 16k to 1M points the pressure-solver iterations stay bounded and the cost grows no faster
+// than N^1.1). Case: a lid-driven cubic cavity at Re 400 (walls only, the pinned pressure
+// correction), n^3 points, dt = 0.5 h (a Courant number of about 0.5 under the lid), started
+// from rest with two untimed steps; each timed iteration is one step with its outer iterations.
+// Counters: points, outer iterations per step, pressure and momentum Krylov iterations per outer
+// iteration, and processor microseconds per point and step (the figure to compare across
+// sizes).
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+
+#include "core/log.hpp"
+#include "flow/box_grid.hpp"
+#include "flow/flow_solver.hpp"
+
+namespace {
+
+using namespace carena::flow;
+
+void cavity_step(benchmark::State& state) {
+  carena::set_log_level("warn");
+  const int n = static_cast<int>(state.range(0));
+  BoxSpec box;
+  box.points = {n, n, n};
+  box.upper = {1.0, 1.0, 1.0};
+  box.thin = false;
+  std::vector<BoundaryCondition> walls;
+  for (const char* face : {"imin", "imax", "jmin", "kmin", "kmax"}) {
+    BoundaryCondition w;
+    w.patch = face;
+    walls.push_back(w);
+  }
+  BoundaryCondition lid;
+  lid.patch = "jmax";
+  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  walls.push_back(lid);
+  FlowSettings s;
+  s.nu = 1.0 / 400.0;
+  s.dt = 0.5 / (n - 1);
+  s.max_outer = 10;
+  s.momentum.rtol = 1e-6;
+  s.pressure.rtol = 1e-6;
+  FlowSolver solver(make_box(box), walls, s);
+  solver.set_initial({}, {}, 0.0);
+  for (int k = 0; k < 2; ++k) solver.step();
+  double outer = 0.0, pressure = 0.0, momentum = 0.0, seconds = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    // processor time: on a shared machine the wall clock also counts waiting for a core
+    const std::clock_t start = std::clock();
+    const StepReport r = solver.step();
+    seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    outer += r.outer;
+    pressure += r.pressure_iterations;  // of the last outer iteration
+    momentum += r.momentum_iterations;
+    ++steps;
+  }
+  const double points = static_cast<double>(solver.layout().size());
+  state.counters["points"] = points;
+  state.counters["outer_per_step"] = outer / static_cast<double>(steps);
+  state.counters["pressure_iterations"] = pressure / static_cast<double>(steps);
+  state.counters["momentum_iterations"] = momentum / static_cast<double>(steps);
+  state.counters["us_per_point_step"] = 1e6 * seconds / (points * static_cast<double>(steps));
+}
+
+// 25^3 = 15.6k, 40^3 = 64k, 64^3 = 262k, 100^3 = 1M points; a few steps each (the largest
+// takes tens of seconds a step on one core).
+BENCHMARK(cavity_step)
+    ->Arg(25)
+    ->Arg(40)
+    ->Arg(64)
+    ->Arg(100)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
