@@ -311,7 +311,18 @@ class FlowJob : public Job {
       for (const Eigen::Vector3d& f : history_f_) s.y.push_back(q > 0.0 ? f[c] / q : f[c]);
       panel.series.push_back(std::move(s));
     }
-    io::plot_png(ctx.output / "forces.png", {panel}, "carena flow: wall forces");
+    // The averaging window alone: a start-up transient would squash the periodic part.
+    const std::size_t from = second_half();
+    io::Panel window = panel;
+    window.title = fmt::format("Averaging window (t >= {:.4g} s)",
+                               history_t_[std::min(from, history_t_.size() - 1)]);
+    for (io::Series& s : window.series) {
+      s.x.erase(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(from));
+      s.y.erase(s.y.begin(), s.y.begin() + static_cast<std::ptrdiff_t>(from));
+    }
+    std::vector<io::Panel> panels{panel};
+    if (from > 0 && from + 1 < history_t_.size()) panels.push_back(std::move(window));
+    io::plot_png(ctx.output / "forces.png", panels, "carena flow: wall forces");
   }
 
   /// First sample of the averaging window: from [flow.forces] average_from, or the second half
