@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/ring_grid.hpp"
 #include "flow/wall_loads.hpp"
 
 namespace carena::flow {
@@ -17,23 +18,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kR1 = 0.5, kR2 = 1.0, kDz = 0.1, kOmega = 2.0;
 
-/// Ring between kR1 (j = 0, "inner") and r2 ("outer"), one cell thick, right-handed.
+/// The ring between kR1 (j = 0, "inner") and r2 ("outer"), one cell thick.
 grid::Block ring(int ni, int nj, double r2 = kR2) {
-  grid::Block b("ring", ni, nj, 2);
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const double th = -2.0 * kPi * i / (ni - 1);
-        const double r = kR1 + (r2 - kR1) * j / (nj - 1);
-        b.set_point(i, j, k, {r * std::cos(th), r * std::sin(th), kDz * k});
-      }
-  b.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
-  b.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
-  b.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "inner");
-  b.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "outer");
-  b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
-  b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
-  return b;
+  return testing::ring_block(ni, nj, kR1, r2, kDz);
 }
 
 /// omega x (x - c) in the plane

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/ring_grid.hpp"
 #include "flow/wall_loads.hpp"
 
 namespace carena::flow {
@@ -18,24 +19,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kR1 = 0.5, kR2 = 1.0, kDz = 0.1, kOmega = 2.0, kNu = 0.01, kRho = 1000.0;
 
-/// Ring between kR1 (j = 0) and kR2, one cell thick in z, i turning clockwise (so that the
-/// grid is right-handed, as the solver requires).
+/// The ring between kR1 (j = 0) and kR2, one cell thick in z.
 grid::Block ring(int ni, int nj) {
-  grid::Block b("ring", ni, nj, 2);
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const double th = -2.0 * kPi * i / (ni - 1);
-        const double r = kR1 + (kR2 - kR1) * j / (nj - 1);
-        b.set_point(i, j, k, {r * std::cos(th), r * std::sin(th), kDz * k});
-      }
-  b.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
-  b.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
-  b.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "inner");
-  b.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "outer");
-  b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
-  b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
-  return b;
+  return testing::ring_block(ni, nj, kR1, kR2, kDz);
 }
 
 Eigen::Vector3d couette(const Eigen::Vector3d& x, double);
