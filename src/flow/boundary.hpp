@@ -55,6 +55,9 @@ struct BoundaryPoint {
   bool extrapolated = false;
   /// The condition's pressure condition at this point (Freestream resolved to one of the two).
   PressureCondition pressure = PressureCondition::Neumann;
+  /// An outflow point that fixes no pressure: it carries the outflow's mass-balance shift
+  /// (Projection::balance_outflow).
+  bool balances_outflow() const { return extrapolated && pressure == PressureCondition::Neumann; }
 };
 
 /// How an extrapolated boundary point's velocity responds to the two points inward of it,

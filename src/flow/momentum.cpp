@@ -143,9 +143,8 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
   // An extrapolated point with a zero-gradient pressure carries the outflow's mass-balance shift
   // (Projection::balance_outflow): u_b = extrapolation + shift n, so `diag * shift n_c` joins the
   // right-hand side of a row whose u_b coefficient is diag.
-  const double shift = bp.extrapolated && bp.pressure == PressureCondition::Neumann
-                           ? in.outflow_shift * (geo_.rotation() * bp.normal)[c]
-                           : 0.0;
+  const double shift =
+      bp.balances_outflow() ? in.outflow_shift * (geo_.rotation() * bp.normal)[c] : 0.0;
   const double zg = n2 >= 0 ? 1.5 : 1.0;  // u_b coefficient of zero_gradient(1)
   switch (bc.kind) {
     case grid::BoundaryKind::Outflow:

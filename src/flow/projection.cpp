@@ -21,16 +21,14 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
   // the interior level, and the free constant then shows as a spurious gradient next to that
   // point (measured on a ring: outer iterations that never converge).
   if (!bcs_.pressure_fixed()) {
-    for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
+    const Layout& lay = geo_.layout();
+    for (std::size_t q = 0; q < lay.size(); ++q) {
       if (bcs_.is_boundary(q)) continue;
       pinned_ = static_cast<long>(q);
       break;
     }
-  }
-  if (!bcs_.pressure_fixed()) {
-    const Layout& lay = geo_.layout();
     for (const auto& bp : bcs_.points()) {
-      if (!bp.extrapolated || bp.pressure != PressureCondition::Neumann) continue;
+      if (!bp.balances_outflow()) continue;
       const auto n1 = uz(lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward));
       if (bcs_.is_boundary(n1)) continue;  // an edge point: no interior face
       const Eigen::Vector3d b(geo_.b(bp.direction, 0)[bp.node], geo_.b(bp.direction, 1)[bp.node],
@@ -50,7 +48,7 @@ double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
   for (double v : div) net += v;
   const double delta = -net / balance_area_;
   for (const auto& bp : bcs_.points()) {
-    if (!bp.extrapolated || bp.pressure != PressureCondition::Neumann) continue;
+    if (!bp.balances_outflow()) continue;
     const Eigen::Vector3d n = geo_.rotation() * bp.normal;  // the normal where the grid is now
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] += delta * n[c];
   }
