@@ -60,6 +60,33 @@ double Projection::contravariant(const std::array<std::vector<double>, 3>& u, in
   return geo_.b(d, 0)[q] * u[0][q] + geo_.b(d, 1)[q] * u[1][q] + geo_.b(d, 2)[q] * u[2][q];
 }
 
+double Projection::half_face_shift(const std::array<std::vector<double>, 3>& u,
+                                   const std::array<std::vector<double>, 3>& flux_at, std::size_t m,
+                                   int d, int s) const {
+  // The face between q and the boundary point m = q + s e_d lies half a cell inward of m; the
+  // normal flux there differs from m's by -s/2 dF_d/dxi_d, and continuity at the boundary gives
+  // dF_d/dxi_d = -sum_t dF_t/dxi_t (the divergence of the boundary's own velocities along it).
+  // Written with u - u_m, so that a uniform velocity adds nothing (the discrete GCL and Galilean
+  // invariance stay exact): zero next to a rigidly moving or resting wall and a uniform inflow,
+  // O(h) next to a wall whose velocity varies along it (a lid; the first continuity cells then
+  // converge at second order, test FlowMms.WallBoundedSpaceOrder).
+  const Layout& lay = geo_.layout();
+  const auto ijk = lay.ijk(m);
+  const auto relative = [&](int t, std::size_t n) {
+    double f = flux_at[uz(t)][n];
+    for (int c = 0; c < 3; ++c) f -= geo_.b(t, c)[n] * u[uz(c)][m];
+    return f;
+  };
+  double tangential = 0.0;
+  for (int t = 0; t < 3; ++t) {
+    if (t == d) continue;
+    const long up = lay.neighbour(ijk, t, 1), dn = lay.neighbour(ijk, t, -1);
+    if (up < 0 || dn < 0) continue;
+    tangential += relative(t, uz(up)) - relative(t, uz(dn));
+  }
+  return static_cast<double>(s) * 0.25 * tangential;
+}
+
 void Projection::build_matrix() {
   // Rows of -L (positive diagonal); L is the face-flux Laplacian of the correction.
   const Layout& lay = geo_.layout();
@@ -213,6 +240,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             flux = 0.0;
             for (int c = 0; c < 3; ++c)
               flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * u[static_cast<std::size_t>(c)][m];
+            if (!bcs_.point_at(m).extrapolated) flux += half_face_shift(u, flux_at, m, d, s);
             break;
           case Face::FixedDirichlet: flux = mean; break;
           case Face::Open:

@@ -70,6 +70,11 @@ class Projection {
   double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
+  /// What the flux through the face half a cell inward of boundary point m (face direction d,
+  /// m = q + s e_d) has beyond m's velocity through the face metrics: from continuity at m.
+  double half_face_shift(const std::array<std::vector<double>, 3>& u,
+                         const std::array<std::vector<double>, 3>& flux_at, std::size_t m, int d,
+                         int s) const;
   const Geometry& geo_;
   const BoundaryMap& bcs_;
   SparseRows matrix_;

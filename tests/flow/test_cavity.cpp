@@ -1,12 +1,13 @@
 // Lid-driven cavity validation against Ghia, Ghia & Shin (1982), J. Comput. Phys. 48, 387-411:
 // the shipped cases (cases/cavity_re100.toml, cavity_re1000.toml) marched to a steady state,
 // centreline u and v compared at every tabulated point.
-// Short form (CI): Re 100 on 65 x 65 points. Its pass band is 0.02 U_lid instead of 0.01: the
-// scheme is second order, so halving the resolution of the 129-point grid (measured max error
-// 0.0056 in u, 0.0039 in v) can raise the error up to four times (0.022 in u); measured on
-// 65 x 65: 0.0135 (u), 0.0081 (v), a margin of 1.5 below the band.
+// Short form (CI): Re 100 on 65 x 65 points, held to the issue's own band, 0.01 U_lid (measured
+// 0.0073 in u, 0.0052 in v; 0.0054 and 0.0063 on the shipped 129 x 129). Before the wall faces
+// of the continuity cells carried the flux half a cell inward of the lid (see
+// FlowMms.WallBoundedWithMovingLidSpaceOrder) the cavity converged at first order: 0.0135 on
+// 65 x 65, and 0.028 / 0.030 at Re 1000 on 129 x 129, outside its band.
 // Full form (CARENA_VALIDATE_FULL=1): the cases as shipped, 129 x 129, 0.01 (Re 100) and
-// 0.02 (Re 1000) as issue 3 asks.
+// 0.02 (Re 1000, measured 0.0080 in u, 0.0120 in v) as issue 3 asks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,8 +57,8 @@ TEST(FlowCavity, Re100AgainstGhia1982) {
     EXPECT_LE(r.v_error, 0.01);
   } else {
     const auto r = run_case("cavity_re100.toml", {"flow.grid.points=[65, 65, 2]"});
-    EXPECT_LE(r.u_error, 0.02);
-    EXPECT_LE(r.v_error, 0.02);
+    EXPECT_LE(r.u_error, 0.01);
+    EXPECT_LE(r.v_error, 0.01);
   }
 }
 
