@@ -113,12 +113,22 @@ const bool declared = [] {
                      .above(0.0)));
   for (const char* name : {"flow.momentum_solver", "flow.pressure_solver"}) {
     const bool p = std::string(name) == "flow.pressure_solver";
-    r.add(SectionSchema(name, "PETSc KSP settings of a linear system")
-              .add(KeySpec::string("ksp", p ? "gmres" : "bcgs", "PETSc Krylov method"))
-              .add(KeySpec::string("pc", p ? "hypre" : "bjacobi", "PETSc preconditioner"))
-              .add(KeySpec::string("hypre", "boomeramg", "hypre preconditioner when pc = hypre"))
-              .add(KeySpec::real("rtol", 1e-8, "-", "relative tolerance").above(0.0))
-              .add(KeySpec::integer("max_iterations", 200, "iterations at most").range(1, 100000)));
+    SectionSchema section(name, "PETSc KSP settings of a linear system");
+    section.add(KeySpec::string("ksp", p ? "gmres" : "bcgs", "PETSc Krylov method"))
+        .add(KeySpec::string("pc", p ? "hypre" : "bjacobi", "PETSc preconditioner"))
+        .add(KeySpec::string("hypre", "boomeramg", "hypre preconditioner when pc = hypre"))
+        .add(KeySpec::real("rtol", 1e-8, "-",
+                           p ? "relative tolerance of the last outer iteration of a step"
+                             : "relative tolerance")
+                 .above(0.0))
+        .add(KeySpec::integer("max_iterations", 200, "iterations at most").range(1, 100000));
+    if (p) {
+      section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",
+                                "relative tolerance of the outer iterations before the last (their "
+                                "correction is superseded; 0: rtol for every one)")
+                      .range(0.0, 1.0));
+    }
+    r.add(std::move(section));
   }
   r.add(SectionSchema("flow.cavity_check",
                       "Centreline velocities against Ghia, Ghia & Shin (1982), J. Comput. Phys. "
@@ -164,6 +174,7 @@ LinearSolverSettings solver_settings(const Section& s) {
   out.pc = s.string("pc");
   out.hypre = s.string("hypre");
   out.rtol = s.real("rtol");
+  if (s.schema().find("rtol_intermediate")) out.rtol_intermediate = s.real("rtol_intermediate");
   out.max_iterations = s.integer32("max_iterations");
   return out;
 }

@@ -179,8 +179,12 @@ void FlowSolver::solve_pressure() {
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
   report_.continuity_residual = mx;
-  const auto r =
-      projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt, std::move(div));
+  // The step's last outer iteration (the loop in step() ends after it) solves to the pressure
+  // solver's rtol; the ones before it, which the next correction supersedes, may stop earlier.
+  const bool last = (report_.outer > 0 && report_.momentum_residual < settings_.outer_tolerance) ||
+                    report_.outer + 1 >= settings_.max_outer;
+  const auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt,
+                                      std::move(div), !last);
   report_.pressure_iterations = r.iterations;
 }
 

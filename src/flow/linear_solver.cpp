@@ -12,7 +12,9 @@ struct LinearSolver::Impl {
   Vec b = nullptr, x = nullptr;
   KSP ksp = nullptr;
   std::vector<int> ptr, cols;
+  std::vector<PetscInt> slot;  ///< where SparseRows entry k lives in the AIJ value array
   PetscInt n = 0;
+  double rtol = 0.0;  ///< the tolerance the KSP holds now
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -62,27 +64,66 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     }
     petsc_check(KSPSetOptionsPrefix(s.ksp, (name_ + "_").c_str()), "KSPSetOptionsPrefix");
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
+    PetscReal held = 0.0;
+    petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, nullptr), "KSPGetTolerances");
+    s.rtol = static_cast<double>(held);
     s.ptr = m.ptr();
     s.cols = m.cols();
+    for (std::size_t r = 0; r < m.rows(); ++r) {
+      const auto row = static_cast<PetscInt>(r);
+      const int begin = m.ptr()[r];
+      const PetscInt count = m.ptr()[r + 1] - begin;
+      petsc_check(MatSetValues(s.a, 1, &row, count, m.cols().data() + begin,
+                               m.values().data() + begin, INSERT_VALUES),
+                  "MatSetValues");
+    }
+    petsc_check(MatAssemblyBegin(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    petsc_check(MatAssemblyEnd(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    // The pattern never changes: map each entry to its place in PETSc's (column-sorted) rows
+    // once, so that later matrices are copied straight into the value array.
+    PetscInt rows = 0;
+    const PetscInt *ia = nullptr, *ja = nullptr;
+    PetscBool done = PETSC_FALSE;
+    petsc_check(MatGetRowIJ(s.a, 0, PETSC_FALSE, PETSC_FALSE, &rows, &ia, &ja, &done),
+                "MatGetRowIJ");
+    if (!done || rows != s.n) throw Error("linear solver '" + name_ + "': no row structure");
+    s.slot.assign(m.cols().size(), -1);
+    for (PetscInt r = 0; r < rows; ++r) {
+      for (int k = m.ptr()[static_cast<std::size_t>(r)];
+           k < m.ptr()[static_cast<std::size_t>(r) + 1]; ++k) {
+        for (PetscInt q = ia[r]; q < ia[r + 1]; ++q) {
+          if (ja[q] == m.cols()[static_cast<std::size_t>(k)])
+            s.slot[static_cast<std::size_t>(k)] = q;
+        }
+        if (s.slot[static_cast<std::size_t>(k)] < 0)
+          throw Error("linear solver '" + name_ + "': an entry is missing from the matrix");
+      }
+    }
+    petsc_check(MatRestoreRowIJ(s.a, 0, PETSC_FALSE, PETSC_FALSE, &rows, &ia, &ja, &done),
+                "MatRestoreRowIJ");
   } else {
-    petsc_check(MatZeroEntries(s.a), "MatZeroEntries");
+    PetscScalar* v = nullptr;
+    petsc_check(MatSeqAIJGetArray(s.a, &v), "MatSeqAIJGetArray");
+    const auto& values = m.values();
+    for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = values[k];
+    petsc_check(MatSeqAIJRestoreArray(s.a, &v), "MatSeqAIJRestoreArray");
   }
-  for (std::size_t r = 0; r < m.rows(); ++r) {
-    const auto row = static_cast<PetscInt>(r);
-    const int begin = m.ptr()[r];
-    const PetscInt count = m.ptr()[r + 1] - begin;
-    petsc_check(MatSetValues(s.a, 1, &row, count, m.cols().data() + begin,
-                             m.values().data() + begin, INSERT_VALUES),
-                "MatSetValues");
-  }
-  petsc_check(MatAssemblyBegin(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  petsc_check(MatAssemblyEnd(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
 }
 
-LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<double>& x) {
+LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<double>& x,
+                                      bool intermediate) {
   auto& s = *impl_;
   if (!s.a) throw Error("linear solver '" + name_ + "': no matrix");
+  const double rtol = intermediate && settings_.rtol_intermediate > 0.0
+                          ? settings_.rtol_intermediate
+                          : settings_.rtol;
+  if (rtol != s.rtol) {
+    petsc_check(
+        KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, settings_.max_iterations),
+        "KSPSetTolerances");
+    s.rtol = rtol;
+  }
   PetscScalar* pb = nullptr;
   petsc_check(VecGetArray(s.b, &pb), "VecGetArray");
   for (PetscInt i = 0; i < s.n; ++i) pb[i] = b[static_cast<std::size_t>(i)];

@@ -18,6 +18,9 @@ struct LinearSolverSettings {
   double rtol = 1e-8;
   double atol = 1e-14;
   int max_iterations = 500;
+  /// Relative tolerance of the solves that a later one supersedes (the pressure correction of
+  /// an outer iteration that is not the last of its step); 0: rtol for every solve.
+  double rtol_intermediate = 0.0;
 };
 
 struct LinearSolveResult {
@@ -36,7 +39,9 @@ class LinearSolver {
   /// Sets the matrix; `reuse_preconditioner` keeps the last preconditioner (matrix unchanged).
   void set_matrix(const SparseRows& a);
   /// Solves A x = b; x holds the initial guess on entry. Throws NumericalError on divergence.
-  LinearSolveResult solve(const std::vector<double>& b, std::vector<double>& x);
+  /// `intermediate`: to settings.rtol_intermediate (when set) instead of settings.rtol.
+  LinearSolveResult solve(const std::vector<double>& b, std::vector<double>& x,
+                          bool intermediate = false);
   const std::string& name() const { return name_; }
 
  private:

@@ -260,14 +260,14 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
 
 LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std::vector<double>& p,
                                       double a, double time, double g0_over_dt,
-                                      std::vector<double> div) {
+                                      std::vector<double> div, bool intermediate) {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   auto rhs = div.empty() ? divergence(u, p, a) : std::move(div);
   for (auto& r : rhs) r = -r / a;
   if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);
-  const auto result = solver_.solve(rhs, dp_);
+  const auto result = solver_.solve(rhs, dp_, intermediate);
   for (std::size_t q = 0; q < n; ++q) {
     if (bcs_.is_boundary(q)) continue;
     const Eigen::Vector3d v = nodal_gradient(dp_, q);

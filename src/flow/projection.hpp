@@ -42,8 +42,11 @@ class Projection {
   /// Solves for p' and corrects u and p in place; returns the linear solve's result.
   /// `g0_over_dt` (BDF coefficient over the step) sets how convective outflow points respond;
   /// `div` is divergence(u, p, a) when the caller has it already (computed here when empty).
+  /// `intermediate`: a later outer iteration supersedes this correction (its linear solve may stop
+  /// at the pressure solver's rtol_intermediate).
   LinearSolveResult project(std::array<std::vector<double>, 3>& u, std::vector<double>& p, double a,
-                            double time, double g0_over_dt, std::vector<double> div = {});
+                            double time, double g0_over_dt, std::vector<double> div = {},
+                            bool intermediate = false);
   /// Sets boundary pressures from their conditions (Dirichlet value or zero normal gradient).
   void apply_pressure_boundaries(std::vector<double>& p, double time) const;
   /// The last correction p'.

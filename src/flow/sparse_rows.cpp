@@ -22,17 +22,8 @@ void SparseRows::begin_row(std::size_t r) {
   ptr_[r] = static_cast<int>(cols_.size());
 }
 
-void SparseRows::add(long col, double value) {
-  if (col < 0) throw Error("SparseRows: negative column");
-  const auto c = static_cast<int>(col);
-  int& at = where_[static_cast<std::size_t>(col)];
-  if (at >= 0) {
-    values_[static_cast<std::size_t>(at)] += value;
-    return;
-  }
-  at = static_cast<int>(cols_.size());
-  cols_.push_back(c);
-  values_.push_back(value);
+void SparseRows::negative_column() {
+  throw Error("SparseRows: negative column");
 }
 
 void SparseRows::finish() {

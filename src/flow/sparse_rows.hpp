@@ -13,8 +13,18 @@ class SparseRows {
   void reset(std::size_t rows);
   /// Starts row `r`; rows must be started in increasing order, each once.
   void begin_row(std::size_t r);
-  /// Adds `value` at column `col` of the current row.
-  void add(long col, double value);
+  /// Adds `value` at column `col` of the current row (inline: the assembly's innermost call).
+  void add(long col, double value) {
+    if (col < 0) negative_column();
+    int& at = where_[static_cast<std::size_t>(col)];
+    if (at >= 0) {
+      values_[static_cast<std::size_t>(at)] += value;
+      return;
+    }
+    at = static_cast<int>(cols_.size());
+    cols_.push_back(static_cast<int>(col));
+    values_.push_back(value);
+  }
   /// Closes the last row; call before reading the matrix.
   void finish();
 
@@ -33,6 +43,7 @@ class SparseRows {
   std::vector<double> values_;
   std::vector<int> where_;  ///< position of a column within the current row, -1 if absent
   std::size_t current_ = 0;
+  [[noreturn]] static void negative_column();
 };
 
 }  // namespace carena::flow
