@@ -60,24 +60,36 @@ std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double 
   return solver;
 }
 
-Errors errors(const Manufactured& m, const FlowSolver& s) {
-  Errors e;
+/// Errors at the interior points against the exact solution m (any type with velocity(x, t) and
+/// pressure(x, t)), over the first `components` velocity components; with `free_level` the
+/// pressure is compared with the mean difference removed (a problem whose pressure level is not
+/// fixed by any boundary).
+template <class Solution>
+Errors errors(const Solution& m, const FlowSolver& s, std::size_t components = 3,
+              bool free_level = false) {
+  double level = 0.0;
   std::size_t count = 0;
+  for (std::size_t q = 0; q < s.layout().size(); ++q) {
+    if (s.boundaries().is_boundary(q)) continue;
+    level += s.pressure()[q] - m.pressure(s.geometry().point(q), s.time());
+    ++count;
+  }
+  level = free_level ? level / static_cast<double>(count) : 0.0;
+  Errors e;
   for (std::size_t q = 0; q < s.layout().size(); ++q) {
     if (s.boundaries().is_boundary(q)) continue;
     const Eigen::Vector3d x = s.geometry().point(q);
     const Eigen::Vector3d ue = m.velocity(x, s.time());
-    for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < components; ++c) {
       const double d = s.velocity()[c][q] - ue[static_cast<int>(c)];
       e.u_l2 += d * d;
       e.u_inf = std::max(e.u_inf, std::abs(d));
     }
-    const double dp = s.pressure()[q] - m.pressure(x, s.time());
+    const double dp = s.pressure()[q] - m.pressure(x, s.time()) - level;
     e.p_l2 += dp * dp;
     e.p_inf = std::max(e.p_inf, std::abs(dp));
-    ++count;
   }
-  e.u_l2 = std::sqrt(e.u_l2 / (3.0 * static_cast<double>(count)));
+  e.u_l2 = std::sqrt(e.u_l2 / (static_cast<double>(components) * static_cast<double>(count)));
   e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
   return e;
 }
@@ -232,35 +244,6 @@ struct WallManufactured {
   }
 };
 
-Errors wall_errors(const WallManufactured& m, const FlowSolver& s) {
-  // The pressure level is free (Neumann on every wall): compared with the mean difference removed.
-  double mean = 0.0;
-  std::size_t count = 0;
-  for (std::size_t q = 0; q < s.layout().size(); ++q) {
-    if (s.boundaries().is_boundary(q)) continue;
-    mean += s.pressure()[q] - m.pressure(s.geometry().point(q), s.time());
-    ++count;
-  }
-  mean /= static_cast<double>(count);
-  Errors e;
-  for (std::size_t q = 0; q < s.layout().size(); ++q) {
-    if (s.boundaries().is_boundary(q)) continue;
-    const Eigen::Vector3d x = s.geometry().point(q);
-    const Eigen::Vector3d ue = m.velocity(x, s.time());
-    for (std::size_t c = 0; c < 2; ++c) {
-      const double d = s.velocity()[c][q] - ue[static_cast<int>(c)];
-      e.u_l2 += d * d;
-      e.u_inf = std::max(e.u_inf, std::abs(d));
-    }
-    const double dp = s.pressure()[q] - m.pressure(x, s.time()) - mean;
-    e.p_l2 += dp * dp;
-    e.p_inf = std::max(e.p_inf, std::abs(dp));
-  }
-  e.u_l2 = std::sqrt(e.u_l2 / (2.0 * static_cast<double>(count)));
-  e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
-  return e;
-}
-
 // Before the wall faces of the continuity cells took the flux half a cell inward of the wall
 // (Projection::half_face_shift) this converged at first order (measured 0.94 and 0.96 in velocity
 // L2 on 33-65-129), as the lid-driven cavity did against Ghia et al.
@@ -293,7 +276,7 @@ TEST(FlowMms, WallBoundedWithMovingLidSpaceOrder) {
                        [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
     solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
     while (solver.time() < t_end * (1.0 - 1e-12)) solver.step(t_end - solver.time());
-    e.push_back(wall_errors(m, solver));
+    e.push_back(errors(m, solver, 2, true));  // 2D; the pressure level is free (Neumann walls)
     std::printf("n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, e.back().u_l2,
                 e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
