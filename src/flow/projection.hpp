@@ -54,8 +54,9 @@ class Projection {
 
  private:
   /// How the face between an interior point and its neighbour m carries flux: Interior (momentum
-  /// interpolation), Fixed (m's own flux, untouched by the correction: imposed velocity or
-  /// Neumann pressure), FixedDirichlet (imposed velocity, imposed pressure: the mean of the two
+  /// interpolation), Fixed (m's velocity through the face metrics plus, where m imposes it, the
+  /// half_face_shift; untouched by the correction: imposed velocity or Neumann pressure),
+  /// FixedDirichlet (imposed velocity, imposed pressure: the mean of the two
   /// nodal fluxes) or Open (extrapolated velocity, imposed pressure: momentum interpolation with
   /// m's gradient extrapolated as its velocity is).
   enum class Face { Interior, Fixed, FixedDirichlet, Open };
