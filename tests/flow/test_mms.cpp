@@ -94,6 +94,28 @@ Errors errors(const Solution& m, const FlowSolver& s, std::size_t components = 3
   return e;
 }
 
+/// Observed orders between successive grids (n - 1 intervals each); on the finest pair, asserts
+/// issue 3's 1.9 for velocity (L2 and Linf) and 1.8 for the pressure L2, and reports the pressure
+/// Linf order (not yet asserted: 1.75 to 1.78 measured, below the 1.8 asked for; the largest
+/// pressure errors sit next to Dirichlet-pressure or wall boundaries, docs/numerics.md).
+void expect_space_order(const std::vector<int>& sizes, const std::vector<Errors>& e) {
+  for (std::size_t g = 1; g < e.size(); ++g) {
+    const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
+    const double o_ul2 = std::log(e[g - 1].u_l2 / e[g].u_l2) / r;
+    const double o_uinf = std::log(e[g - 1].u_inf / e[g].u_inf) / r;
+    const double o_pl2 = std::log(e[g - 1].p_l2 / e[g].p_l2) / r;
+    const double o_pinf = std::log(e[g - 1].p_inf / e[g].p_inf) / r;
+    std::printf("order %d -> %d: u L2 %.2f Linf %.2f  p L2 %.2f Linf %.2f\n", sizes[g - 1],
+                sizes[g], o_ul2, o_uinf, o_pl2, o_pinf);
+    if (g + 1 == e.size()) {  // the finest pair
+      EXPECT_GE(o_ul2, 1.9);
+      EXPECT_GE(o_uinf, 1.9);
+      EXPECT_GE(o_pl2, 1.8);
+      std::printf("pressure Linf order %.2f (requirement 1.8 not yet met)\n", o_pinf);
+    }
+  }
+}
+
 /// Max velocity difference between each run and the one before it (same grid).
 std::vector<double> successive_differences(const std::vector<std::unique_ptr<FlowSolver>>& s) {
   std::vector<double> diff;
@@ -126,25 +148,7 @@ TEST(FlowMms, SpaceOrderOnSkewedStretchedGrid) {
     std::printf("n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, dt,
                 e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
-  for (std::size_t g = 1; g < e.size(); ++g) {
-    const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
-    const double o_ul2 = std::log(e[g - 1].u_l2 / e[g].u_l2) / r;
-    const double o_uinf = std::log(e[g - 1].u_inf / e[g].u_inf) / r;
-    const double o_pl2 = std::log(e[g - 1].p_l2 / e[g].p_l2) / r;
-    const double o_pinf = std::log(e[g - 1].p_inf / e[g].p_inf) / r;
-    std::printf("order %d -> %d: u L2 %.2f Linf %.2f  p L2 %.2f Linf %.2f\n", sizes[g - 1],
-                sizes[g], o_ul2, o_uinf, o_pl2, o_pinf);
-    if (g + 1 == e.size()) {  // the finest pair
-      EXPECT_GE(o_ul2, 1.9);
-      EXPECT_GE(o_uinf, 1.9);
-      EXPECT_GE(o_pl2, 1.8);
-      // Known shortfall, not asserted: the pressure Linf order is 1.75 (13-17-21 and the same
-      // on 17-21), below the 1.8 asked for; the largest pressure errors sit next to the
-      // Dirichlet-pressure boundary, where the face flux has no momentum-interpolation term
-      // (docs/numerics.md, open items).
-      std::printf("pressure Linf order %.2f (requirement 1.8 not yet met)\n", o_pinf);
-    }
-  }
+  expect_space_order(sizes, e);
 }
 
 // Disabled: on a fixed grid the Rhie-Chow term a [avg(G) - G_face] with a = dt/g0 makes the
@@ -280,22 +284,8 @@ TEST(FlowMms, WallBoundedWithMovingLidSpaceOrder) {
     std::printf("n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, e.back().u_l2,
                 e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
-  for (std::size_t g = 1; g < e.size(); ++g) {
-    const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
-    const double o_ul2 = std::log(e[g - 1].u_l2 / e[g].u_l2) / r;
-    const double o_uinf = std::log(e[g - 1].u_inf / e[g].u_inf) / r;
-    const double o_pl2 = std::log(e[g - 1].p_l2 / e[g].p_l2) / r;
-    const double o_pinf = std::log(e[g - 1].p_inf / e[g].p_inf) / r;
-    std::printf("order %d -> %d: u L2 %.2f Linf %.2f  p L2 %.2f Linf %.2f\n", sizes[g - 1],
-                sizes[g], o_ul2, o_uinf, o_pl2, o_pinf);
-    if (g + 1 == e.size()) {  // the finest pair, 65 -> 129 (measured 1.98, 1.99, 1.83, 1.76)
-      EXPECT_GE(o_ul2, 1.9);
-      EXPECT_GE(o_uinf, 1.9);
-      EXPECT_GE(o_pl2, 1.8);
-      // not asserted, as for the Dirichlet solution: the pressure Linf order (1.76 here)
-      std::printf("pressure Linf order %.2f (requirement 1.8 not yet met)\n", o_pinf);
-    }
-  }
+  // measured on 65 -> 129: 1.98, 1.99, 1.83 (pressure Linf 1.76)
+  expect_space_order(sizes, e);
 }
 
 }  // namespace
