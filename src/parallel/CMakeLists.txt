@@ -1,0 +1,2 @@
+carena_add_part(parallel halo.cpp)
+target_link_libraries(carena_parallel PUBLIC carena_core carena_grid)

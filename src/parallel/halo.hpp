@@ -1,0 +1,97 @@
+// The points of a multi-block grid stored with halo planes across their point-matched interface
+// faces, and which stored point each halo point copies. Every block is stored as a box of
+// (real + halo) points, i fastest, one box after another; a point's box coordinates run from
+// -halo(min face) to dim - 1 + halo(max face). A point shared by several blocks (an interface
+// point, or one where several blocks meet) is owned by one of them, the first in storage order;
+// its other copies and every halo point that lies on it copy the owner. The unknowns of an
+// implicit system are the owned points; the halo and shared copies stand for their owner's
+// unknown. Halo points that lie on no block (across an edge of the interface where the domain
+// ends) carry nothing.
+//
+// The halo of a face is found through the interface's index map (grid::match_interfaces), and a
+// halo point beyond an edge of its interface (a corner of the box) through the partner block's
+// own halo, so where four blocks meet at an edge each sees the diagonal one.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "grid/block.hpp"
+#include "grid/interfaces.hpp"
+
+namespace carena::parallel {
+
+class BlockHalos {
+ public:
+  /// Halo planes of `width` points across every face that holds an Interface patch.
+  BlockHalos(const grid::Grid& grid, int width);
+
+  struct Box {
+    std::array<int, 3> real{0, 0, 0};  ///< the block's points per direction
+    std::array<int, 3> lo{0, 0, 0};    ///< halo planes below index 0
+    std::array<int, 3> hi{0, 0, 0};    ///< halo planes above index dim - 1
+    std::size_t offset = 0;            ///< storage index of the box's first point
+    int n(int d) const {
+      const auto u = static_cast<std::size_t>(d);
+      return real[u] + lo[u] + hi[u];
+    }
+    std::size_t size() const {
+      return static_cast<std::size_t>(n(0)) * static_cast<std::size_t>(n(1)) *
+             static_cast<std::size_t>(n(2));
+    }
+    bool is_real(const std::array<int, 3>& p) const {
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (p[d] < 0 || p[d] >= real[d]) return false;
+      }
+      return true;
+    }
+    bool stored(const std::array<int, 3>& p) const {
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (p[d] < -lo[d] || p[d] >= real[d] + hi[d]) return false;
+      }
+      return true;
+    }
+  };
+
+  int blocks() const { return static_cast<int>(boxes_.size()); }
+  const Box& box(int b) const { return boxes_[static_cast<std::size_t>(b)]; }
+  int width() const { return width_; }
+  /// All stored points, every box with its halo.
+  std::size_t size() const { return size_; }
+  /// Storage index of block b's point p (box coordinates); -1 where the box stores none.
+  long index(int b, const std::array<int, 3>& p) const;
+  /// Block and box coordinates of a stored point.
+  std::pair<int, std::array<int, 3>> locate(std::size_t q) const;
+
+  /// The owner a stored point copies; -1 for an owned point and for a point that carries nothing.
+  long source(std::size_t q) const { return source_[q]; }
+  bool owned(std::size_t q) const { return unknown_[q] >= 0 && source_[q] < 0; }
+  /// Halo or shared point that lies on no block point (nothing to copy).
+  bool empty(std::size_t q) const { return unknown_[q] < 0; }
+  /// The unknown a stored point stands for (its owner's), numbered over the owned points in
+  /// storage order; -1 for a point that carries nothing.
+  long unknown(std::size_t q) const { return unknown_[q]; }
+  std::size_t unknowns() const { return unknowns_; }
+
+  /// Sets every copy to its owner's value: the one halo exchange of the solver.
+  void exchange(std::vector<double>& field) const;
+
+  const std::vector<grid::InterfaceMatch>& interfaces() const { return matches_; }
+
+ private:
+  long resolve(int b, const std::array<int, 3>& p, int depth) const;
+  long find(long q) const;
+  int width_ = 0;
+  std::vector<Box> boxes_;
+  std::size_t size_ = 0;
+  std::vector<grid::InterfaceMatch> matches_;
+  std::vector<std::array<std::array<int, 2>, 3>> ranges_;  ///< per match: its patch's points
+  std::vector<grid::Face> faces_;                          ///< per match: its patch's face
+  mutable std::vector<long> parent_;                       ///< union-find over stored points
+  std::vector<long> source_, unknown_;
+  std::vector<std::size_t> copies_;  ///< the stored points that copy (source >= 0)
+  std::size_t unknowns_ = 0;
+};
+
+}  // namespace carena::parallel
