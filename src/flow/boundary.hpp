@@ -83,10 +83,16 @@ class BoundaryMap {
   BoundaryMap(const grid::Block& block, const Geometry& geometry,
               std::vector<BoundaryCondition> conditions,
               const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity = {});
+  /// Every block of the grid (the geometry's layout); only owned points get a condition, and a
+  /// copy of another block's boundary point next to an interior point is an error (a grid
+  /// whose interface ends inside a face of the block across, not supported).
+  BoundaryMap(const grid::Grid& grid, const Geometry& geometry,
+              std::vector<BoundaryCondition> conditions,
+              const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity = {});
 
   const std::vector<BoundaryCondition>& conditions() const { return conditions_; }
   const std::vector<BoundaryPoint>& points() const { return points_; }
-  /// Index into points() of a stored point, -1 for interior points.
+  /// Index into points() of a stored point, -1 for interior points and for copies.
   long point_of(std::size_t node) const { return point_of_[node]; }
   bool is_boundary(std::size_t node) const { return point_of_[node] >= 0; }
   const BoundaryPoint& point_at(std::size_t node) const {

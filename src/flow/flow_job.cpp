@@ -230,7 +230,7 @@ class FlowJob : public Job {
     for (int k = 0; k < block.nk(); ++k) {
       for (int j = 0; j < block.nj(); ++j) {
         for (int i = 0; i < block.ni(); ++i) {
-          const auto q = static_cast<std::size_t>(lay.offset({0, 0, 0}, {i, j, k}));
+          const auto q = lay.stored(0, {i, j, k});
           const auto b = block.index(i, j, k);
           for (std::size_t c = 0; c < 3; ++c) full[c][b] = solver_->velocity()[c][q];
           full[3][b] = solver_->pressure()[q];

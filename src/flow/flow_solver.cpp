@@ -15,11 +15,28 @@ Eigen::Matrix3d GridMotion::rotation(double t) const {
   return Eigen::AngleAxisd(w * t, angular_velocity / w).toRotationMatrix();
 }
 
+namespace {
+grid::Grid one_block(const grid::Block& block) {
+  grid::Grid g;
+  g.blocks.push_back(block);
+  return g;
+}
+std::string names(const grid::Grid& grid) {
+  std::string out;
+  for (const auto& b : grid.blocks) out += (out.empty() ? "" : ", ") + b.name();
+  return out;
+}
+}  // namespace
+
 FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> conditions,
                        FlowSettings settings)
-    : block_name_(block.name()),
-      geo_(block, Layout(block)),
-      bcs_(block, geo_, std::move(conditions),
+    : FlowSolver(one_block(block), std::move(conditions), std::move(settings)) {}
+
+FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> conditions,
+                       FlowSettings settings)
+    : block_name_(names(grid)),
+      geo_(grid, Layout(grid)),
+      bcs_(grid, geo_, std::move(conditions),
            [m = settings.motion](const Eigen::Vector3d& x) { return m.point_velocity(x, 0.0); }),
       settings_(std::move(settings)),
       momentum_(geo_, bcs_) {
@@ -34,6 +51,7 @@ FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> 
     momentum_solvers_[c] = std::make_unique<LinearSolver>(
         std::string("momentum_") + static_cast<char>('x' + static_cast<int>(c)),
         settings_.momentum);
+    momentum_solvers_[c]->set_layout(geo_.layout());
   }
   p_.assign(n, 0.0);
   nu_.assign(n, settings_.nu);
@@ -83,6 +101,7 @@ void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunctio
       v += Eigen::Vector3d(xdot_[0][bp.node], xdot_[1][bp.node], xdot_[2][bp.node]);
     for (std::size_t c = 0; c < 3; ++c) u_[c][bp.node] = v[static_cast<int>(c)];
   }
+  for (auto& c : u_) geo_.layout().exchange(c);
   time_ = t0;
   last_dt_ = 0.0;
   step_ = 0;
@@ -124,10 +143,15 @@ void FlowSolver::update_contravariant() {
   for (int j = 0; j < 3; ++j) {
     auto& out = contra_[static_cast<std::size_t>(j)];
     for (std::size_t q = 0; q < n; ++q) {
+      const double jac = geo_.jacobian()[q];
+      if (!(jac > 0.0)) {  // a halo point that lies on no block (or the far edge of a halo)
+        out[q] = 0.0;
+        continue;
+      }
       double s = 0.0;
       for (std::size_t c = 0; c < 3; ++c)
         s += geo_.b(j, static_cast<int>(c))[q] * (u_[c][q] - (moving ? xdot_[c][q] : 0.0));
-      out[q] = s / geo_.jacobian()[q];
+      out[q] = s / jac;
     }
   }
 }
@@ -156,7 +180,7 @@ void FlowSolver::solve_momentum() {
   if (!std::isfinite(residual)) {
     check_fields("before the momentum solve");
     throw NumericalError(fmt::format(
-        "flow diverged at step {} (t = {}), outer iteration {}, block '{}': the momentum "
+        "flow diverged at step {} (t = {}), outer iteration {}, block(s) '{}': the momentum "
         "residual is not finite",
         step_ + 1, inputs_.time, report_.outer + 1, block_name_));
   }
@@ -199,10 +223,11 @@ void FlowSolver::check_fields(const char* where) const {
     throw NumericalError(fmt::format(
         "flow diverged at step {} (t = {}), outer iteration {}, {}: {} at block '{}' point "
         "(i, j, k) = ({}, {}, {}), x = ({:.6g}, {:.6g}, {:.6g})",
-        step_ + 1, inputs_.time, report_.outer + 1, where, what, block_name_, ijk[0], ijk[1],
-        ijk[2], x.x(), x.y(), x.z()));
+        step_ + 1, inputs_.time, report_.outer + 1, where, what, lay.block_name(ijk.block), ijk[0],
+        ijk[1], ijk[2], x.x(), x.y(), x.z()));
   };
   for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.real(q)) continue;
     for (std::size_t c = 0; c < 3; ++c)
       if (!std::isfinite(u_[c][q]))
         fail(q, fmt::format("velocity component {} is {}", "xyz"[c], u_[c][q]));

@@ -1,4 +1,4 @@
-// The incompressible Navier-Stokes solver on one structured block (docs/numerics.md): BDF2 in
+// The incompressible Navier-Stokes solver on structured blocks (docs/numerics.md): BDF2 in
 // time (BDF1 on the first step), implicit momentum (Picard-linearized convection), projection
 // for the pressure, outer (non-linear) iterations per time step until the momentum residual has
 // dropped by `outer_tolerance` relative to the first outer iteration, or `max_outer` iterations.
@@ -82,6 +82,9 @@ struct StepReport {
 class FlowSolver {
  public:
   FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> conditions,
+             FlowSettings settings);
+  /// Every block of the grid, joined through its point-matched interfaces (flow::Layout).
+  FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> conditions,
              FlowSettings settings);
 
   void set_initial(const VectorFunction& velocity, const ScalarFunction& pressure, double t0);

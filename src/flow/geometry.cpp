@@ -7,31 +7,52 @@
 
 namespace carena::flow {
 
-Geometry::Geometry(const grid::Block& block, const Layout& layout) : layout_(layout) {
+namespace {
+grid::Grid one_block(const grid::Block& block) {
+  grid::Grid g;
+  g.blocks.push_back(block);
+  return g;
+}
+}  // namespace
+
+Geometry::Geometry(const grid::Block& block, const Layout& layout)
+    : Geometry(one_block(block), layout) {}
+
+Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layout) {
   const std::size_t n = layout_.size();
   for (int c = 0; c < 3; ++c) {
-    x_[idx(c)].resize(n);
+    auto& x = x_[idx(c)];
+    x.assign(n, 0.0);
     for (std::size_t q = 0; q < n; ++q) {
-      x_[idx(c)][q] = block.coord(c)[layout_.block_index(block, q)];
+      if (!layout_.real(q)) continue;
+      const auto& block = grid.blocks[static_cast<std::size_t>(layout_.ijk(q).block)];
+      x[q] = block.coord(c)[layout_.block_index(block, q)];
     }
+    layout_.exchange(x);  // halo points: the coordinates of the block across
   }
+  // The periodic translations of each point's block (zero outside periodic directions).
+  const auto period = [&](int d, int c) {
+    std::vector<double> v(n, 0.0);
+    for (std::size_t q = 0; q < n; ++q) v[q] = layout_.period(layout_.ijk(q).block, d)[c];
+    return v;
+  };
   // dx[c][d] = D_d x_c
   std::array<std::array<std::vector<double>, 3>, 3> dx;
   for (int c = 0; c < 3; ++c) {
     for (int d = 0; d < 3; ++d) {
-      dx[idx(c)][idx(d)] = difference(x_[idx(c)], d, std::vector<double>(n, layout_.period(d)[c]));
+      dx[idx(c)][idx(d)] = difference(x_[idx(c)], d, period(d, c));
     }
   }
   for (int j = 0; j < 3; ++j) {
     const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
     for (int i = 0; i < 3; ++i) {
       const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-      std::vector<double> p1(n), s1(n), p2(n), s2(n);
+      std::vector<double> p1(n), s1 = period(j2, i2), p2(n), s2 = period(j1, i2);
       for (std::size_t q = 0; q < n; ++q) {
         p1[q] = x_[idx(i2)][q] * dx[idx(i1)][idx(j1)][q];
-        s1[q] = layout_.period(j2)[i2] * dx[idx(i1)][idx(j1)][q];
+        s1[q] *= dx[idx(i1)][idx(j1)][q];
         p2[q] = x_[idx(i2)][q] * dx[idx(i1)][idx(j2)][q];
-        s2[q] = layout_.period(j1)[i2] * dx[idx(i1)][idx(j2)][q];
+        s2[q] *= dx[idx(i1)][idx(j2)][q];
       }
       const auto a = difference(p1, j2, s1);
       const auto c = difference(p2, j1, s2);
@@ -40,16 +61,17 @@ Geometry::Geometry(const grid::Block& block, const Layout& layout) : layout_(lay
       for (std::size_t q = 0; q < n; ++q) out[q] = a[q] - c[q];
     }
   }
-  jac_.resize(n);
+  jac_.assign(n, 0.0);
   for (std::size_t q = 0; q < n; ++q) {
+    if (layout_.empty(q)) continue;
     Eigen::Matrix3d m;
     for (int c = 0; c < 3; ++c) {
       for (int d = 0; d < 3; ++d) m(c, d) = dx[idx(c)][idx(d)][q];
     }
     jac_[q] = m.determinant();
-    if (!(jac_[q] > 0.0)) {
+    if (!(jac_[q] > 0.0) && layout_.real(q)) {
       const auto p = layout_.ijk(q);
-      throw Error("block '" + block.name() + "': non-positive Jacobian at (" +
+      throw Error("block '" + layout_.block_name(p.block) + "': non-positive Jacobian at (" +
                   std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
                   "); the grid must be right-handed and not folded");
     }
@@ -61,7 +83,7 @@ Geometry::Geometry(const grid::Block& block, const Layout& layout) : layout_(lay
       for (std::size_t q = 0; q < n; ++q) {
         double s = 0.0;
         for (int k = 0; k < 3; ++k) s += b_[idx(j)][idx(k)][q] * b_[idx(l)][idx(k)][q];
-        out[q] = s / jac_[q];
+        out[q] = jac_[q] > 0.0 ? s / jac_[q] : 0.0;
       }
     }
   }
@@ -89,13 +111,16 @@ void Geometry::place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& ori
 
 std::vector<double> Geometry::difference(const std::vector<double>& f, int d,
                                          const std::vector<double>& shift) const {
+  // Central where both neighbours are stored, one-sided second order at the domain's edges
+  // (first order with only two points), across interfaces through the halo as inside a block.
   const std::size_t n = layout_.size();
   std::vector<double> out(n, 0.0);
-  const int nd = layout_.n(d);
   const auto ud = idx(d);
   for (std::size_t q = 0; q < n; ++q) {
+    if (layout_.empty(q)) continue;
     const auto p = layout_.ijk(q);
-    if (layout_.periodic(d)) {
+    if (layout_.periodic(p.block, d)) {
+      const int nd = layout_.n(p.block, d);
       const auto up = static_cast<std::size_t>(layout_.neighbour(p, d, 1));
       const auto dn = static_cast<std::size_t>(layout_.neighbour(p, d, -1));
       double fu = f[up], fd = f[dn];
@@ -104,23 +129,17 @@ std::vector<double> Geometry::difference(const std::vector<double>& f, int d,
         if (p[ud] - 1 < 0) fd -= shift[dn];
       }
       out[q] = 0.5 * (fu - fd);
-    } else if (nd == 1) {
-      out[q] = 0.0;
-    } else if (nd == 2) {
-      const auto a = static_cast<std::size_t>(layout_.neighbour(p, d, p[ud] == 0 ? 1 : -1));
-      out[q] = p[ud] == 0 ? f[a] - f[q] : f[q] - f[a];
-    } else if (p[ud] == 0) {
-      const auto a = static_cast<std::size_t>(layout_.neighbour(p, d, 1));
-      const auto b = static_cast<std::size_t>(layout_.neighbour(p, d, 2));
-      out[q] = 0.5 * (-3.0 * f[q] + 4.0 * f[a] - f[b]);
-    } else if (p[ud] == nd - 1) {
-      const auto a = static_cast<std::size_t>(layout_.neighbour(p, d, -1));
-      const auto b = static_cast<std::size_t>(layout_.neighbour(p, d, -2));
-      out[q] = 0.5 * (3.0 * f[q] - 4.0 * f[a] + f[b]);
-    } else {
-      const auto a = static_cast<std::size_t>(layout_.neighbour(p, d, 1));
-      const auto b = static_cast<std::size_t>(layout_.neighbour(p, d, -1));
-      out[q] = 0.5 * (f[a] - f[b]);
+      continue;
+    }
+    const long up = layout_.neighbour(p, d, 1), dn = layout_.neighbour(p, d, -1);
+    if (up >= 0 && dn >= 0) {
+      out[q] = 0.5 * (f[static_cast<std::size_t>(up)] - f[static_cast<std::size_t>(dn)]);
+    } else if (up >= 0 || dn >= 0) {
+      const int s = up >= 0 ? 1 : -1;
+      const auto a = static_cast<std::size_t>(up >= 0 ? up : dn);
+      const long b = layout_.neighbour(p, d, 2 * s);
+      out[q] = b >= 0 ? s * 0.5 * (-3.0 * f[q] + 4.0 * f[a] - f[static_cast<std::size_t>(b)])
+                      : s * (f[a] - f[q]);
     }
   }
   return out;

@@ -18,6 +18,9 @@ namespace carena::flow {
 class Geometry {
  public:
   Geometry(const grid::Block& block, const Layout& layout);
+  /// Every block of the grid; the halo points take the coordinates of the block across, and
+  /// their metrics are computed as the block's own (exact in the first halo plane).
+  Geometry(const grid::Grid& grid, const Layout& layout);
 
   const Layout& layout() const { return layout_; }
   /// J = det(d x_i / d xi^j).

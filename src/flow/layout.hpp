@@ -1,79 +1,163 @@
-// The unknowns of one structured block: points are numbered i-fastest; a direction whose two end
-// faces are periodic to each other stores only its first n-1 planes (the last plane repeats the
-// first, shifted by a constant translation). Every index computation of the solver goes through
-// this class, so a later MPI decomposition (sub-blocks with halos) changes only here.
+// The stored points of the solver: every block of the grid as a box of points, i fastest, one
+// box after another. A direction whose two end faces are periodic to each other stores only its
+// first n-1 planes (the last plane repeats the first, shifted by a constant translation). Blocks
+// joined by point-matched interfaces also store halo planes across those faces
+// (carena::parallel::BlockHalos): a halo point, and a point a block shares with another that
+// owns it, hold a copy of the owner's values (exchange()); the rows of the implicit systems are
+// the owned points (unknown()). Stencils reach into the halo exactly as into their own block, so
+// the discretization across an interface is the one inside a block. Every index computation of
+// the solver goes through this class.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "grid/block.hpp"
 
+namespace carena::parallel {
+class BlockHalos;
+}
+
 namespace carena::flow {
+
+/// A stored point's block and box coordinates (halo points lie outside [0, n)).
+struct Ijk {
+  std::array<int, 3> v{0, 0, 0};
+  int block = 0;
+  int& operator[](std::size_t d) { return v[d]; }
+  int operator[](std::size_t d) const { return v[d]; }
+};
 
 class Layout {
  public:
+  /// Halo planes across interfaces: enough for the metrics of the first halo plane to be those
+  /// of the block across (they need coordinates two planes further) and for the widest stencil.
+  static constexpr int kHalo = 3;
+
   Layout() = default;
-  /// Periodic directions are those whose min and max faces are both Periodic patches.
+  /// One block (periodic directions are those whose min and max faces are both Periodic).
   explicit Layout(const grid::Block& block);
+  /// Every block of the grid, joined through its Interface patches. Throws carena::Error for
+  /// interfaces that are not point-matched.
+  explicit Layout(const grid::Grid& grid);
 
-  /// Number of stored planes in each direction.
-  int n(int d) const { return n_[static_cast<std::size_t>(d)]; }
-  bool periodic(int d) const { return periodic_[static_cast<std::size_t>(d)]; }
-  std::size_t size() const { return size_; }
-
-  std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(n_[0]) *
-               (static_cast<std::size_t>(j) +
-                static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(k));
-  }
-  std::array<int, 3> ijk(std::size_t index) const;
-
-  /// The stored index of (ijk + offset * e_d), wrapping periodic directions; -1 if outside.
-  /// Inline: the solver's stencils call it several times per point and term.
-  long neighbour(const std::array<int, 3>& ijk, int d, int offset) const {
-    const auto ud = static_cast<std::size_t>(d);
-    const int v = wrap(ud, ijk[ud] + offset);
-    if (v < 0) return -1;
-    std::array<int, 3> q = ijk;
-    q[ud] = v;
-    return static_cast<long>(index(q[0], q[1], q[2]));
-  }
-  /// A general offset in several directions at once; -1 if outside.
-  long offset(const std::array<int, 3>& ijk, const std::array<int, 3>& off) const {
-    std::array<int, 3> q{};
-    for (std::size_t d = 0; d < 3; ++d) {
-      q[d] = wrap(d, ijk[d] + off[d]);
-      if (q[d] < 0) return -1;
-    }
-    return static_cast<long>(index(q[0], q[1], q[2]));
-  }
-  /// Whether a point lies on a non-periodic block face.
-  bool on_boundary(const std::array<int, 3>& ijk) const;
-  /// How many points exist on the side `sign` (+1/-1) of ijk in direction d (large if periodic).
-  int room(const std::array<int, 3>& ijk, int d, int sign) const;
-
-  /// Block point index of a stored point.
-  std::size_t block_index(const grid::Block& block, std::size_t index) const;
+  int blocks() const { return static_cast<int>(boxes_.size()); }
+  const std::string& block_name(int b) const { return box(b).name; }
+  /// Number of a block's own stored planes in each direction (halo planes not counted).
+  int n(int b, int d) const { return box(b).n[static_cast<std::size_t>(d)]; }
+  bool periodic(int b, int d) const { return box(b).periodic[static_cast<std::size_t>(d)]; }
   /// Translation from plane 0 to plane n in a periodic direction (zero for rotations about the
   /// block, e.g. an O-grid's seam).
-  const Eigen::Vector3d& period(int d) const { return period_[static_cast<std::size_t>(d)]; }
+  const Eigen::Vector3d& period(int b, int d) const {
+    return box(b).period[static_cast<std::size_t>(d)];
+  }
+  /// One-block conveniences (block 0), for callers that handle a single block.
+  int n(int d) const { return n(0, d); }
+  bool periodic(int d) const { return periodic(0, d); }
+  const Eigen::Vector3d& period(int d) const { return period(0, d); }
+  std::size_t index(int i, int j, int k) const { return index(0, i, j, k); }
+
+  /// All stored points, halos included.
+  std::size_t size() const { return size_; }
+
+  /// Storage index of block b's point (i, j, k) (box coordinates; must be stored).
+  std::size_t index(int b, int i, int j, int k) const {
+    const Box& x = box(b);
+    return x.offset + static_cast<std::size_t>(i + x.lo[0]) +
+           static_cast<std::size_t>(x.stride[1]) * static_cast<std::size_t>(j + x.lo[1]) +
+           static_cast<std::size_t>(x.stride[2]) * static_cast<std::size_t>(k + x.lo[2]);
+  }
+  Ijk ijk(std::size_t index) const;
+  /// Storage index of block b's point (i, j, k) as the grid has it: a periodic direction's last
+  /// plane is its plane 0.
+  std::size_t stored(int b, const std::array<int, 3>& p) const {
+    Ijk q;
+    q.block = b;
+    for (std::size_t d = 0; d < 3; ++d) q.v[d] = wrap(box(b), d, p[d]);
+    return index(b, q.v[0], q.v[1], q.v[2]);
+  }
+
+  /// The stored index of (ijk + offset * e_d), wrapping periodic directions; -1 if outside the
+  /// block's box or a halo point that lies on no block.
+  /// Inline: the solver's stencils call it several times per point and term.
+  long neighbour(const Ijk& p, int d, int offset) const {
+    Ijk q = p;
+    const Box& x = box(p.block);
+    const auto ud = static_cast<std::size_t>(d);
+    q.v[ud] = wrap(x, ud, p.v[ud] + offset);
+    return at(x, q);
+  }
+  /// A general offset in several directions at once; -1 if outside.
+  long offset(const Ijk& p, const std::array<int, 3>& off) const {
+    Ijk q = p;
+    const Box& x = box(p.block);
+    for (std::size_t d = 0; d < 3; ++d) q.v[d] = wrap(x, d, p.v[d] + off[d]);
+    return at(x, q);
+  }
+  /// Whether a block's own point lies on the edge of the domain: on a face of its block with
+  /// nothing stored beyond it (an interface face has its halo beyond it).
+  bool on_boundary(const Ijk& p) const;
+  /// How many stored points follow ijk on the side `sign` (+1/-1) in direction d, counted up to
+  /// 4 (large if periodic).
+  int room(const Ijk& p, int d, int sign) const;
+
+  /// Block point index of a block's own stored point.
+  std::size_t block_index(const grid::Block& block, std::size_t index) const;
+
+  /// A block's own point (not a halo point).
+  bool real(std::size_t q) const { return real_[q] != 0; }
+  /// A halo point that lies on no block: it carries nothing, no stencil may use it.
+  bool empty(std::size_t q) const { return unknown_[q] < 0; }
+  /// A point whose row the implicit systems solve (not a copy of another block's point).
+  bool owned(std::size_t q) const { return owned_[q] != 0; }
+  /// The unknown (row of the implicit systems) a stored point stands for: its owner's.
+  long unknown(std::size_t q) const { return unknown_[q]; }
+  std::size_t unknowns() const { return unknowns_; }
+  /// The owned points in the order of their unknowns.
+  const std::vector<std::size_t>& owned_points() const { return owned_points_; }
+  /// Whether some points are copies (halos or shared interface points).
+  bool has_copies() const { return !copies_.empty(); }
+  /// Sets every copy to its owner's value (the halo exchange).
+  void exchange(std::vector<double>& field) const;
 
  private:
-  /// Plane v in direction d, wrapped if periodic; -1 outside a non-periodic direction.
-  int wrap(std::size_t d, int v) const {
-    if (v >= 0 && v < n_[d]) return v;
-    if (!periodic_[d]) return -1;
-    v %= n_[d];
-    return v < 0 ? v + n_[d] : v;
+  struct Box {
+    std::string name;
+    std::array<int, 3> n{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
+    std::array<std::size_t, 3> stride{1, 0, 0};
+    std::array<bool, 3> periodic{false, false, false};
+    std::array<Eigen::Vector3d, 3> period{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                          Eigen::Vector3d::Zero()};
+    std::size_t offset = 0;
+    std::size_t size = 0;
+  };
+  const Box& box(int b) const { return boxes_[static_cast<std::size_t>(b)]; }
+  /// Coordinate v in direction d, wrapped if periodic; a value outside the box if not stored.
+  static int wrap(const Box& x, std::size_t d, int v) {
+    if (!x.periodic[d]) return v;
+    v %= x.n[d];
+    return v < 0 ? v + x.n[d] : v;
   }
-  std::array<int, 3> n_{0, 0, 0};
-  std::array<bool, 3> periodic_{false, false, false};
-  std::array<Eigen::Vector3d, 3> period_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                                         Eigen::Vector3d::Zero()};
+  long at(const Box& x, const Ijk& q) const {
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (q.v[d] < -x.lo[d] || q.v[d] >= x.n[d] + x.hi[d]) return -1;
+    }
+    const std::size_t s = index(q.block, q.v[0], q.v[1], q.v[2]);
+    return unknown_[s] < 0 ? -1 : static_cast<long>(s);
+  }
+  void add_box(const grid::Block& block, const std::array<int, 3>& lo,
+               const std::array<int, 3>& hi);
+  std::vector<Box> boxes_;
   std::size_t size_ = 0;
+  std::vector<char> real_, owned_;
+  std::vector<long> unknown_, source_;
+  std::vector<std::size_t> copies_, owned_points_;
+  std::size_t unknowns_ = 0;
+  void finish();
 };
 
 }  // namespace carena::flow

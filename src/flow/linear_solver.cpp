@@ -14,7 +14,8 @@ struct LinearSolver::Impl {
   std::vector<int> ptr, cols;
   std::vector<PetscInt> slot;  ///< where SparseRows entry k lives in the AIJ value array
   PetscInt n = 0;
-  double rtol = 0.0;  ///< the tolerance the KSP holds now
+  double rtol = 0.0;    ///< the tolerance the KSP holds now
+  bool merged = false;  ///< some entries share a slot
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -35,10 +36,25 @@ void LinearSolver::set_matrix(const SparseRows& m) {
   if (!first && (m.ptr() != s.ptr || m.cols() != s.cols)) {
     throw Error("linear solver '" + name_ + "': the matrix pattern changed");
   }
+  // Row and column of a stored point in the system (its owner's unknown with a layout).
+  const auto unknown = [&](std::size_t q) -> PetscInt {
+    return layout_ ? static_cast<PetscInt>(layout_->unknown(q)) : static_cast<PetscInt>(q);
+  };
   if (first) {
-    s.n = static_cast<PetscInt>(m.rows());
-    std::vector<PetscInt> nnz(m.rows());
-    for (std::size_t r = 0; r < m.rows(); ++r) nnz[r] = m.ptr()[r + 1] - m.ptr()[r];
+    if (layout_ && layout_->size() != m.rows()) {
+      throw Error("linear solver '" + name_ + "': the matrix has " + std::to_string(m.rows()) +
+                  " rows, the layout stores " + std::to_string(layout_->size()) + " points");
+    }
+    s.n = static_cast<PetscInt>(layout_ ? layout_->unknowns() : m.rows());
+    std::vector<PetscInt> nnz(static_cast<std::size_t>(s.n), 0);
+    for (std::size_t r = 0; r < m.rows(); ++r) {
+      const int count = m.ptr()[r + 1] - m.ptr()[r];
+      if (count == 0) continue;
+      if (layout_ && !layout_->owned(r)) {
+        throw Error("linear solver '" + name_ + "': a row for a point that is not owned");
+      }
+      nnz[static_cast<std::size_t>(unknown(r))] = count;
+    }
     petsc_check(MatCreateSeqAIJ(PETSC_COMM_SELF, s.n, s.n, 0, nnz.data(), &s.a), "MatCreateSeqAIJ");
     petsc_check(MatCreateVecs(s.a, &s.x, &s.b), "MatCreateVecs");
     petsc_check(KSPCreate(PETSC_COMM_SELF, &s.ksp), "KSPCreate");
@@ -69,13 +85,20 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     s.rtol = static_cast<double>(held);
     s.ptr = m.ptr();
     s.cols = m.cols();
+    std::vector<PetscInt> cols;
     for (std::size_t r = 0; r < m.rows(); ++r) {
-      const auto row = static_cast<PetscInt>(r);
       const int begin = m.ptr()[r];
       const PetscInt count = m.ptr()[r + 1] - begin;
-      petsc_check(MatSetValues(s.a, 1, &row, count, m.cols().data() + begin,
-                               m.values().data() + begin, INSERT_VALUES),
-                  "MatSetValues");
+      if (count == 0) continue;
+      const PetscInt row = unknown(r);
+      cols.resize(static_cast<std::size_t>(count));
+      for (PetscInt k = 0; k < count; ++k) {
+        cols[static_cast<std::size_t>(k)] =
+            unknown(static_cast<std::size_t>(m.cols()[static_cast<std::size_t>(begin + k)]));
+      }
+      petsc_check(
+          MatSetValues(s.a, 1, &row, count, cols.data(), m.values().data() + begin, ADD_VALUES),
+          "MatSetValues");
     }
     petsc_check(MatAssemblyBegin(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
     petsc_check(MatAssemblyEnd(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
@@ -88,12 +111,14 @@ void LinearSolver::set_matrix(const SparseRows& m) {
                 "MatGetRowIJ");
     if (!done || rows != s.n) throw Error("linear solver '" + name_ + "': no row structure");
     s.slot.assign(m.cols().size(), -1);
-    for (PetscInt r = 0; r < rows; ++r) {
-      for (int k = m.ptr()[static_cast<std::size_t>(r)];
-           k < m.ptr()[static_cast<std::size_t>(r) + 1]; ++k) {
+    for (std::size_t sr = 0; sr < m.rows(); ++sr) {
+      if (m.ptr()[sr + 1] == m.ptr()[sr]) continue;
+      const PetscInt r = unknown(sr);
+      for (int k = m.ptr()[sr]; k < m.ptr()[sr + 1]; ++k) {
+        const PetscInt col =
+            unknown(static_cast<std::size_t>(m.cols()[static_cast<std::size_t>(k)]));
         for (PetscInt q = ia[r]; q < ia[r + 1]; ++q) {
-          if (ja[q] == m.cols()[static_cast<std::size_t>(k)])
-            s.slot[static_cast<std::size_t>(k)] = q;
+          if (ja[q] == col) s.slot[static_cast<std::size_t>(k)] = q;
         }
         if (s.slot[static_cast<std::size_t>(k)] < 0)
           throw Error("linear solver '" + name_ + "': an entry is missing from the matrix");
@@ -101,11 +126,22 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     }
     petsc_check(MatRestoreRowIJ(s.a, 0, PETSC_FALSE, PETSC_FALSE, &rows, &ia, &ja, &done),
                 "MatRestoreRowIJ");
+    std::vector<char> seen(m.cols().size(), 0);
+    for (const PetscInt k : s.slot) {
+      auto& f = seen[static_cast<std::size_t>(k)];
+      if (f) s.merged = true;
+      f = 1;
+    }
   } else {
     PetscScalar* v = nullptr;
     petsc_check(MatSeqAIJGetArray(s.a, &v), "MatSeqAIJGetArray");
     const auto& values = m.values();
-    for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = values[k];
+    if (s.merged) {  // copies' columns share their owner's entry
+      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = 0.0;
+      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] += values[k];
+    } else {
+      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = values[k];
+    }
     petsc_check(MatSeqAIJRestoreArray(s.a, &v), "MatSeqAIJRestoreArray");
   }
   petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
@@ -124,13 +160,18 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
         "KSPSetTolerances");
     s.rtol = rtol;
   }
+  // The owned point of each unknown (the identity without a layout).
+  const auto point = [&](PetscInt i) {
+    return layout_ ? layout_->owned_points()[static_cast<std::size_t>(i)]
+                   : static_cast<std::size_t>(i);
+  };
   PetscScalar* pb = nullptr;
   petsc_check(VecGetArray(s.b, &pb), "VecGetArray");
-  for (PetscInt i = 0; i < s.n; ++i) pb[i] = b[static_cast<std::size_t>(i)];
+  for (PetscInt i = 0; i < s.n; ++i) pb[i] = b[point(i)];
   petsc_check(VecRestoreArray(s.b, &pb), "VecRestoreArray");
   PetscScalar* px = nullptr;
   petsc_check(VecGetArray(s.x, &px), "VecGetArray");
-  for (PetscInt i = 0; i < s.n; ++i) px[i] = x[static_cast<std::size_t>(i)];
+  for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
   petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
   petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
   LinearSolveResult r;
@@ -149,8 +190,9 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   }
   const PetscScalar* cx = nullptr;
   petsc_check(VecGetArrayRead(s.x, &cx), "VecGetArrayRead");
-  for (PetscInt i = 0; i < s.n; ++i) x[static_cast<std::size_t>(i)] = cx[i];
+  for (PetscInt i = 0; i < s.n; ++i) x[point(i)] = cx[i];
   petsc_check(VecRestoreArrayRead(s.x, &cx), "VecRestoreArrayRead");
+  if (layout_) layout_->exchange(x);
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "flow/layout.hpp"
 #include "flow/sparse_rows.hpp"
 
 namespace carena::flow {
@@ -36,9 +37,14 @@ class LinearSolver {
   LinearSolver(const LinearSolver&) = delete;
   LinearSolver& operator=(const LinearSolver&) = delete;
 
-  /// Sets the matrix; `reuse_preconditioner` keeps the last preconditioner (matrix unchanged).
+  /// Rows and columns of the SparseRows are the layout's stored points; the system's unknowns
+  /// are its owned points (a copy's column adds to its owner's). Without a layout (the default)
+  /// every row is an unknown. Call before the first set_matrix().
+  void set_layout(const Layout& layout) { layout_ = &layout; }
+  /// Sets the matrix (its pattern fixed at the first call).
   void set_matrix(const SparseRows& a);
-  /// Solves A x = b; x holds the initial guess on entry. Throws NumericalError on divergence.
+  /// Solves A x = b; x holds the initial guess on entry (both over the stored points with a
+  /// layout; x's copies are exchanged on return). Throws NumericalError on divergence.
   /// `intermediate`: to settings.rtol_intermediate (when set) instead of settings.rtol.
   LinearSolveResult solve(const std::vector<double>& b, std::vector<double>& x,
                           bool intermediate = false);
@@ -48,6 +54,7 @@ class LinearSolver {
   struct Impl;
   std::string name_;
   LinearSolverSettings settings_;
+  const Layout* layout_ = nullptr;
   std::unique_ptr<Impl> impl_;
 };
 

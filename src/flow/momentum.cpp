@@ -51,7 +51,9 @@ void MomentumAssembler::assemble(const MomentumInputs& in, int c, const Componen
   RowSink a{matrix};
   if (matrix) matrix->reset(n);
   rhs.assign(n, 0.0);
+  const Layout& lay = geo_.layout();
   for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q)) continue;  // a copy: its owner's row
     a.begin_row(q);
     if (bcs_.is_boundary(q)) {
       boundary_row(in, c, s, q, a, rhs[q]);
@@ -122,7 +124,7 @@ void MomentumAssembler::boundary_row(const MomentumInputs& in, int c, const Comp
   const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
   const auto p = lay.ijk(n);
   const long n1 = lay.neighbour(p, bp.direction, bp.inward);
-  const long n2 = lay.n(bp.direction) >= 3 ? lay.neighbour(p, bp.direction, 2 * bp.inward) : -1;
+  const long n2 = lay.neighbour(p, bp.direction, 2 * bp.inward);
   const Eigen::Vector3d x = geo_.point(n);
   const Eigen::Vector3d value = bc.velocity ? bc.velocity(x, in.time) : Eigen::Vector3d::Zero();
   const auto dirichlet = [&](double v) {

@@ -14,6 +14,7 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
                        LinearSolverSettings settings)
     : geo_(geometry), bcs_(boundaries), solver_("pressure", std::move(settings)) {
   dp_.assign(geo_.layout().size(), 0.0);
+  solver_.set_layout(geo_.layout());
   // Without a boundary that fixes the pressure, the correction's interior equations form a
   // pure Neumann problem (no boundary face carries p'), singular up to a constant: p' is held
   // at zero at the first interior point, whose continuity equation then follows from the
@@ -23,7 +24,7 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
   if (!bcs_.pressure_fixed()) {
     const Layout& lay = geo_.layout();
     for (std::size_t q = 0; q < lay.size(); ++q) {
-      if (bcs_.is_boundary(q)) continue;
+      if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
       pinned_ = static_cast<long>(q);
       break;
     }
@@ -52,6 +53,7 @@ double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
     const Eigen::Vector3d n = geo_.rotation() * bp.normal;  // the normal where the grid is now
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] += delta * n[c];
   }
+  for (auto& c : u) geo_.layout().exchange(c);
   return delta;
 }
 
@@ -93,6 +95,7 @@ void Projection::build_matrix() {
   const std::size_t n = lay.size();
   matrix_.reset(n);
   for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q)) continue;  // a copy: its owner's row
     matrix_.begin_row(q);
     const auto ijk = lay.ijk(q);
     if (bcs_.is_boundary(q)) {
@@ -222,7 +225,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
   }
   std::vector<double> div(n, 0.0);
   for (std::size_t q = 0; q < n; ++q) {
-    if (bcs_.is_boundary(q)) continue;
+    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
     const auto ijk = lay.ijk(q);
     for (int d = 0; d < 3; ++d) {
       const auto& f = flux_at[uz(d)];
@@ -269,7 +272,7 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
   std::fill(dp_.begin(), dp_.end(), 0.0);
   const auto result = solver_.solve(rhs, dp_, intermediate);
   for (std::size_t q = 0; q < n; ++q) {
-    if (bcs_.is_boundary(q)) continue;
+    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
     const Eigen::Vector3d v = nodal_gradient(dp_, q);
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][q] -= a * v[c];
   }
@@ -286,6 +289,7 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
       dv += w[1] * nodal_gradient(dp_, uz(lay.neighbour(ijk, bp.direction, 2 * bp.inward)));
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] -= a * dv[c];
   }
+  for (auto& c : u) lay.exchange(c);
   for (std::size_t q = 0; q < n; ++q) p[q] += dp_[q];
   apply_pressure_boundaries(p, time);
   return result;
@@ -302,14 +306,11 @@ void Projection::apply_pressure_boundaries(std::vector<double>& p, double time) 
       }
       const auto ijk = lay.ijk(bp.node);
       const auto n1 = uz(lay.neighbour(ijk, bp.direction, bp.inward));
-      if (lay.n(bp.direction) >= 3) {
-        const auto n2 = uz(lay.neighbour(ijk, bp.direction, 2 * bp.inward));
-        p[bp.node] = (4.0 * p[n1] - p[n2]) / 3.0;
-      } else {
-        p[bp.node] = p[n1];
-      }
+      const long n2 = lay.neighbour(ijk, bp.direction, 2 * bp.inward);
+      p[bp.node] = n2 >= 0 ? (4.0 * p[n1] - p[uz(n2)]) / 3.0 : p[n1];
     }
   }
+  lay.exchange(p);
 }
 
 }  // namespace carena::flow

@@ -57,7 +57,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
         ijk[static_cast<std::size_t>(t2)] = v;
         s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2])));
         // The stored point (periodic planes map back to plane 0).
-        const auto q = static_cast<std::size_t>(lay.offset({0, 0, 0}, ijk));
+        const auto q = lay.stored(0, ijk);
         s.p.push_back(spec.rho * p[q]);
         Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
         for (int c = 0; c < 3; ++c)

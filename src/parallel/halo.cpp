@@ -29,6 +29,18 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
     const auto& block = grid.blocks[b];
     Box& box = boxes_[b];
     box.real = block.dims();
+    for (int d = 0; d < 3; ++d) {
+      bool lo = false, hi = false;
+      for (const auto& patch : block.patches()) {
+        if (patch.kind != grid::BoundaryKind::Periodic || grid::face_direction(patch.face) != d)
+          continue;
+        (grid::face_is_max(patch.face) ? hi : lo) = true;
+      }
+      if (lo && hi && block.dim(d) >= 2) {
+        box.periodic[uz(d)] = true;
+        box.real[uz(d)] = block.dim(d) - 1;
+      }
+    }
     for (const auto& patch : block.patches()) {
       if (patch.kind != grid::BoundaryKind::Interface) continue;
       const auto d = uz(grid::face_direction(patch.face));
@@ -39,6 +51,16 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
   }
   for (const auto& m : matches_) {
     const auto& block = grid.blocks[uz(m.block)];
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto to = uz(m.to_partner.perm[d]);
+      if (boxes_[uz(m.block)].periodic[d] != boxes_[uz(m.partner_block)].periodic[to]) {
+        throw Error(fmt::format(
+            "block '{}', interface patch '{}': a periodic direction meets a direction of block "
+            "'{}' that is not periodic",
+            block.name(), block.patches()[uz(m.patch)].name,
+            grid.blocks[uz(m.partner_block)].name()));
+      }
+    }
     ranges_.push_back(grid::patch_range(block, block.patches()[uz(m.patch)]));
     faces_.push_back(block.patches()[uz(m.patch)].face);
   }
@@ -92,8 +114,9 @@ long BlockHalos::find(long q) const {
   return static_cast<long>(u);
 }
 
-long BlockHalos::resolve(int b, const std::array<int, 3>& p, int depth) const {
+long BlockHalos::resolve(int b, const std::array<int, 3>& p_in, int depth) const {
   const Box& box = boxes_[uz(b)];
+  const auto p = box.wrap(p_in);
   if (box.is_real(p)) return find(index(b, p));
   if (depth >= kMaxDepth) return -1;
   // First the interfaces p lies straight across, then those it lies across beyond an edge of
@@ -125,8 +148,9 @@ long BlockHalos::resolve(int b, const std::array<int, 3>& p, int depth) const {
   return -1;
 }
 
-long BlockHalos::index(int b, const std::array<int, 3>& p) const {
+long BlockHalos::index(int b, const std::array<int, 3>& p_in) const {
   const Box& box = boxes_[uz(b)];
+  const auto p = box.wrap(p_in);
   if (!box.stored(p)) return -1;
   const auto i = static_cast<std::size_t>(p[0] + box.lo[0]);
   const auto j = static_cast<std::size_t>(p[1] + box.lo[1]);

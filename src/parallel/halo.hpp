@@ -11,6 +11,10 @@
 // The halo of a face is found through the interface's index map (grid::match_interfaces), and a
 // halo point beyond an edge of its interface (a corner of the box) through the partner block's
 // own halo, so where four blocks meet at an edge each sees the diagonal one.
+//
+// A direction whose two faces are Periodic patches stores its first dim - 1 planes (the last
+// repeats the first) and wraps; an interface may map it only to a periodic direction of its
+// partner (e.g. the one-cell-thick direction of two-dimensional blocks).
 #pragma once
 
 #include <array>
@@ -28,10 +32,11 @@ class BlockHalos {
   BlockHalos(const grid::Grid& grid, int width);
 
   struct Box {
-    std::array<int, 3> real{0, 0, 0};  ///< the block's points per direction
-    std::array<int, 3> lo{0, 0, 0};    ///< halo planes below index 0
-    std::array<int, 3> hi{0, 0, 0};    ///< halo planes above index dim - 1
-    std::size_t offset = 0;            ///< storage index of the box's first point
+    std::array<int, 3> real{0, 0, 0};  ///< the block's stored points per direction
+    std::array<bool, 3> periodic{false, false, false};
+    std::array<int, 3> lo{0, 0, 0};  ///< halo planes below index 0
+    std::array<int, 3> hi{0, 0, 0};  ///< halo planes above index dim - 1
+    std::size_t offset = 0;          ///< storage index of the box's first point
     int n(int d) const {
       const auto u = static_cast<std::size_t>(d);
       return real[u] + lo[u] + hi[u];
@@ -40,15 +45,26 @@ class BlockHalos {
       return static_cast<std::size_t>(n(0)) * static_cast<std::size_t>(n(1)) *
              static_cast<std::size_t>(n(2));
     }
-    bool is_real(const std::array<int, 3>& p) const {
+    /// p with its periodic directions wrapped into [0, real).
+    std::array<int, 3> wrap(std::array<int, 3> p) const {
       for (std::size_t d = 0; d < 3; ++d) {
-        if (p[d] < 0 || p[d] >= real[d]) return false;
+        if (!periodic[d]) continue;
+        p[d] %= real[d];
+        if (p[d] < 0) p[d] += real[d];
+      }
+      return p;
+    }
+    bool is_real(const std::array<int, 3>& p) const {
+      const auto w = wrap(p);
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (w[d] < 0 || w[d] >= real[d]) return false;
       }
       return true;
     }
     bool stored(const std::array<int, 3>& p) const {
+      const auto w = wrap(p);
       for (std::size_t d = 0; d < 3; ++d) {
-        if (p[d] < -lo[d] || p[d] >= real[d] + hi[d]) return false;
+        if (w[d] < -lo[d] || w[d] >= real[d] + hi[d]) return false;
       }
       return true;
     }
@@ -59,7 +75,8 @@ class BlockHalos {
   int width() const { return width_; }
   /// All stored points, every box with its halo.
   std::size_t size() const { return size_; }
-  /// Storage index of block b's point p (box coordinates); -1 where the box stores none.
+  /// Storage index of block b's point p (box coordinates, periodic directions wrapped); -1
+  /// where the box stores none.
   long index(int b, const std::array<int, 3>& p) const;
   /// Block and box coordinates of a stored point.
   std::pair<int, std::array<int, 3>> locate(std::size_t q) const;

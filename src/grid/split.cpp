@@ -1,0 +1,120 @@
+#include "grid/split.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace carena::grid {
+
+namespace {
+std::size_t uz(int v) {
+  return static_cast<std::size_t>(v);
+}
+/// Tangential directions of a face direction, in (i, j, k) order (as Patch ranges have them).
+std::array<int, 2> tangential(int d) {
+  return {d == 0 ? 1 : 0, d == 2 ? 1 : 2};
+}
+}  // namespace
+
+Grid split_block(const Block& block, const std::array<int, 3>& parts) {
+  // cuts[d][p]: the first point of part p (part p spans cuts[p] .. cuts[p + 1], shared planes)
+  std::array<std::vector<int>, 3> cuts;
+  for (int d = 0; d < 3; ++d) {
+    const int np = parts[uz(d)], n = block.dim(d);
+    if (np < 1)
+      throw Error(
+          fmt::format("block '{}': split into {} parts along {}", block.name(), np, "ijk"[d]));
+    if (np > 1) {
+      if ((n - 1) / np < 1) {
+        throw Error(fmt::format("block '{}': {} points along {} cannot be split into {} parts",
+                                block.name(), n, "ijk"[d], np));
+      }
+      for (const auto& p : block.patches()) {
+        if (p.kind == BoundaryKind::Periodic && face_direction(p.face) == d) {
+          throw Error(fmt::format("block '{}': the periodic direction {} cannot be split",
+                                  block.name(), "ijk"[d]));
+        }
+      }
+    }
+    for (int p = 0; p <= np; ++p) {
+      cuts[uz(d)].push_back(static_cast<int>((static_cast<long>(p) * (n - 1) + np / 2) / np));
+    }
+  }
+  const auto id = [&](int a, int b, int c) { return a + parts[0] * (b + parts[1] * c); };
+  Grid grid;
+  for (int c = 0; c < parts[2]; ++c)
+    for (int b = 0; b < parts[1]; ++b)
+      for (int a = 0; a < parts[0]; ++a) {
+        const std::array<int, 3> part{a, b, c};
+        std::array<int, 3> lo{}, n{};
+        for (std::size_t d = 0; d < 3; ++d) {
+          lo[d] = cuts[d][uz(part[d])];
+          n[d] = cuts[d][uz(part[d] + 1)] - lo[d] + 1;
+        }
+        const std::string name = parts == std::array<int, 3>{1, 1, 1}
+                                     ? block.name()
+                                     : fmt::format("{}.{}.{}.{}", block.name(), a, b, c);
+        Block sub(name, n[0], n[1], n[2]);
+        for (int k = 0; k < n[2]; ++k)
+          for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i)
+              sub.set_point(i, j, k, block.point(lo[0] + i, lo[1] + j, lo[2] + k));
+        if (block.has_iblank()) {
+          auto& ib = sub.iblank();
+          ib.resize(sub.size());
+          for (int k = 0; k < n[2]; ++k)
+            for (int j = 0; j < n[1]; ++j)
+              for (int i = 0; i < n[0]; ++i)
+                ib[sub.index(i, j, k)] =
+                    block.iblank()[block.index(lo[0] + i, lo[1] + j, lo[2] + k)];
+        }
+        for (int f = 0; f < 6; ++f) {
+          const auto face = static_cast<Face>(f);
+          const int d = face_direction(face);
+          const bool hi = face_is_max(face);
+          const int at = hi ? lo[uz(d)] + n[uz(d)] - 1 : lo[uz(d)];
+          const bool outer = hi ? at == block.dim(d) - 1 : at == 0;
+          if (!outer) {
+            Patch p;
+            p.face = face;
+            p.kind = BoundaryKind::Interface;
+            p.name = "interface";
+            auto across = part;
+            across[uz(d)] += hi ? 1 : -1;
+            p.neighbour_block = id(across[0], across[1], across[2]);
+            p.neighbour_face = static_cast<Face>(hi ? f - 1 : f + 1);
+            sub.add_patch(p);
+            continue;
+          }
+          const auto t = tangential(d);
+          for (const auto& op : block.patches()) {
+            if (op.face != face) continue;
+            Patch p = op;
+            bool empty = false;
+            for (std::size_t s = 0; s < 2; ++s) {
+              const auto ut = uz(t[s]);
+              const int end = op.end[s] < 0 ? block.dim(t[s]) : op.end[s];
+              const int b0 = std::max(op.begin[s], lo[ut]);
+              const int e0 = std::min(end, lo[ut] + n[ut]);
+              if (e0 <= b0) empty = true;
+              p.begin[s] = b0 - lo[ut];
+              p.end[s] = e0 - lo[ut] == n[ut] ? -1 : e0 - lo[ut];
+            }
+            if (empty) continue;
+            if (op.kind == BoundaryKind::Interface) {
+              throw Error(
+                  fmt::format("block '{}': a block with interfaces of its own cannot be "
+                              "split yet (patch '{}')",
+                              block.name(), op.name));
+            }
+            sub.add_patch(p);
+          }
+        }
+        grid.blocks.push_back(std::move(sub));
+      }
+  return grid;
+}
+
+}  // namespace carena::grid

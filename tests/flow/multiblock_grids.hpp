@@ -1,0 +1,50 @@
+// Multi-block test grids: a block of a grid turned a quarter in index space, so that its
+// interfaces join blocks of different orientations.
+#pragma once
+
+#include <stdexcept>
+
+#include "grid/block.hpp"
+
+namespace carena::flow::test {
+
+/// Block b of the grid re-indexed as b'(i', j', k) = b(j', nj - 1 - i', k) (the same points, a
+/// right-handed quarter turn about k); its patches (whole faces only) and its partners'
+/// interface faces follow.
+inline grid::Grid turn_block(const grid::Grid& grid, int b) {
+  using grid::Face;
+  const auto turned = [](Face f) {
+    switch (f) {
+      case Face::IMin: return Face::JMin;
+      case Face::IMax: return Face::JMax;
+      case Face::JMin: return Face::IMax;
+      case Face::JMax: return Face::IMin;
+      default: return f;
+    }
+  };
+  grid::Grid out = grid;
+  const grid::Block& src = grid.blocks[static_cast<std::size_t>(b)];
+  grid::Block t(src.name(), src.nj(), src.ni(), src.nk());
+  for (int k = 0; k < t.nk(); ++k)
+    for (int j = 0; j < t.nj(); ++j)
+      for (int i = 0; i < t.ni(); ++i) t.set_point(i, j, k, src.point(j, src.nj() - 1 - i, k));
+  for (grid::Patch p : src.patches()) {
+    if (p.begin != std::array<int, 2>{0, 0} || p.end != std::array<int, 2>{-1, -1})
+      throw std::runtime_error("turn_block: whole-face patches only");
+    p.face = turned(p.face);
+    if (p.kind == grid::BoundaryKind::Interface && p.neighbour_block == b)
+      p.neighbour_face = turned(p.neighbour_face);
+    t.add_patch(p);
+  }
+  out.blocks[static_cast<std::size_t>(b)] = t;
+  for (std::size_t o = 0; o < out.blocks.size(); ++o) {
+    if (static_cast<int>(o) == b) continue;
+    for (auto& p : out.blocks[o].patches()) {
+      if (p.kind == grid::BoundaryKind::Interface && p.neighbour_block == b)
+        p.neighbour_face = turned(p.neighbour_face);
+    }
+  }
+  return out;
+}
+
+}  // namespace carena::flow::test

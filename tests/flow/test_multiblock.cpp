@@ -1,0 +1,151 @@
+// Multi-block grids (unit): a block split into sub-blocks joined by point-matched interfaces,
+// some of them re-indexed (the block across turned in index space), must give the one-block
+// answer to the linear solvers' tolerance, since across an interface the stencils reach into
+// the halo exactly as inside a block (flow::Layout). Compared at every point of the one-block
+// grid, through the coordinates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/error.hpp"
+#include "flow/box_grid.hpp"
+#include "flow/flow_solver.hpp"
+#include "grid/split.hpp"
+#include "mms_solution.hpp"
+#include "multiblock_grids.hpp"
+
+namespace carena::flow {
+namespace {
+
+using Key = std::tuple<long, long, long>;
+Key key(const Eigen::Vector3d& x) {
+  return {std::lround(x.x() * 1e8), std::lround(x.y() * 1e8), std::lround(x.z() * 1e8)};
+}
+
+/// Largest difference in velocity and pressure between two solutions of the same domain.
+std::array<double, 2> difference(const FlowSolver& a, const FlowSolver& b) {
+  std::map<Key, std::size_t> at;
+  for (std::size_t q = 0; q < a.layout().size(); ++q) {
+    if (a.layout().owned(q)) at[key(a.geometry().point(q))] = q;
+  }
+  std::array<double, 2> d{0.0, 0.0};
+  std::size_t matched = 0;
+  for (std::size_t q = 0; q < b.layout().size(); ++q) {
+    if (!b.layout().real(q)) continue;
+    const auto it = at.find(key(b.geometry().point(q)));
+    if (it == at.end()) continue;
+    ++matched;
+    for (std::size_t c = 0; c < 3; ++c)
+      d[0] = std::max(d[0], std::abs(a.velocity()[c][it->second] - b.velocity()[c][q]));
+    d[1] = std::max(d[1], std::abs(a.pressure()[it->second] - b.pressure()[q]));
+  }
+  EXPECT_GE(matched, at.size());  // every point of a is somewhere in b
+  return d;
+}
+
+FlowSettings tight(double nu, double dt) {
+  FlowSettings s;
+  s.nu = nu;
+  s.dt = dt;
+  s.max_outer = 6;
+  s.outer_tolerance = 1e-12;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.pressure.atol = 1e-16;
+  s.momentum.atol = 1e-16;
+  return s;
+}
+
+// Unsteady manufactured flow on the skewed, stretched cube (Dirichlet velocity and pressure):
+// the one-block grid, split in two along i, and with the second block turned in index space.
+TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
+  const test::Manufactured m;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  const auto run = [&](const grid::Grid& g) {
+    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, tight(m.nu, 0.02));
+    s->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                   [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    s->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    for (int k = 0; k < 3; ++k) s->step();
+    return s;
+  };
+  const grid::Block cube = test::skewed_cube(11);
+  grid::Grid one;
+  one.blocks.push_back(cube);
+  const auto ref = run(one);
+  const grid::Grid two = grid::split_block(cube, {2, 1, 1});
+  const auto split = run(two);
+  EXPECT_EQ(split->layout().unknowns(), ref->layout().unknowns());
+  auto d = difference(*ref, *split);
+  std::printf("split: du %.3e dp %.3e\n", d[0], d[1]);
+  EXPECT_LT(d[0], 1e-10);
+  EXPECT_LT(d[1], 1e-10);
+  const grid::Grid turned = test::turn_block(two, 1);
+  const auto t = run(turned);
+  d = difference(*ref, *t);
+  std::printf("turned: du %.3e dp %.3e\n", d[0], d[1]);
+  EXPECT_LT(d[0], 1e-10);
+  EXPECT_LT(d[1], 1e-10);
+}
+
+// The lid-driven cavity (walls, Neumann pressure, pinned level, a periodic thin direction) on
+// 2 x 2 blocks meeting at the centre: the one-block answer after a few steps.
+TEST(MultiBlock, CavityOnFourBlocksMatchesOneBlock) {
+  BoxSpec spec;
+  spec.points = {17, 17, 2};
+  grid::Block box = make_box(spec);
+  box.set_name("cavity");
+  box.patches().clear();
+  box.set_face(grid::Face::IMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::IMax, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "lid");
+  box.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "pz");
+  box.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "pz");
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  BoundaryCondition lid;
+  lid.patch = "lid";
+  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  const auto run = [&](const grid::Grid& g) {
+    auto s = std::make_unique<FlowSolver>(g, std::vector{wall, lid}, tight(0.01, 0.05));
+    s->set_initial({}, {}, 0.0);
+    for (int k = 0; k < 4; ++k) s->step();
+    return s;
+  };
+  grid::Grid one;
+  one.blocks.push_back(box);
+  const auto ref = run(one);
+  const auto four = run(grid::split_block(box, {2, 2, 1}));
+  EXPECT_EQ(four->layout().unknowns(), ref->layout().unknowns());
+  const auto d = difference(*ref, *four);
+  std::printf("four blocks: du %.3e dp %.3e\n", d[0], d[1]);
+  EXPECT_LT(d[0], 1e-9);
+  EXPECT_LT(d[1], 1e-9);
+  // the flow has developed: the comparison is not of two fields at rest
+  double top = 0.0;
+  for (std::size_t q = 0; q < ref->layout().size(); ++q)
+    top = std::max(top, std::abs(ref->velocity()[1][q]));
+  EXPECT_GT(top, 0.05);
+}
+
+TEST(MultiBlock, SplitNamesBlocksAndRejectsAPeriodicCut) {
+  BoxSpec spec;
+  spec.points = {9, 9, 2};
+  const grid::Block box = make_box(spec);
+  const auto g = grid::split_block(box, {2, 1, 1});
+  ASSERT_EQ(g.blocks.size(), 2u);
+  EXPECT_EQ(g.blocks[0].ni() + g.blocks[1].ni(), 10);
+  EXPECT_THROW(grid::split_block(box, {1, 1, 2}), Error);  // k is periodic (thin)
+  EXPECT_THROW(grid::split_block(box, {9, 1, 1}), Error);  // fewer than 2 points a part
+}
+
+}  // namespace
+}  // namespace carena::flow
