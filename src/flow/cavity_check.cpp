@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -56,32 +58,41 @@ double interpolate(const std::vector<double>& s, const std::vector<double>& f, d
 }
 
 // Values of component c along the line where coordinate `across` equals 0.5 (of the box),
-// as a function of coordinate `along`.
+// as a function of coordinate `along`, on the first plane of the third coordinate. The box's
+// points form a tensor grid whatever its blocks: they are found by their coordinates.
 void centreline(const FlowSolver& s, int c, int across, int along, std::vector<double>& pos,
                 std::vector<double>& val) {
   const Layout& lay = s.layout();
   const auto& geo = s.geometry();
-  std::vector<double> a;  // the coordinate across the line, by index
-  for (int i = 0; i < lay.n(across); ++i) {
-    std::array<int, 3> p{0, 0, 0};
-    p[static_cast<std::size_t>(across)] = i;
-    a.push_back(geo.coord(across)[lay.index(p[0], p[1], p[2])]);
+  const int normal = 3 - across - along;
+  const auto key = [](double v) { return std::llround(v * 1e9); };
+  long long plane = std::numeric_limits<long long>::max();
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (lay.owned(q)) plane = std::min(plane, key(geo.coord(normal)[q]));
   }
+  std::map<long long, double> a_of, b_of;  // the tensor grid's coordinates
+  std::map<std::pair<long long, long long>, double> f;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (!lay.owned(q) || key(geo.coord(normal)[q]) != plane) continue;
+    const double a = geo.coord(across)[q], b = geo.coord(along)[q];
+    a_of[key(a)] = a;
+    b_of[key(b)] = b;
+    f[{key(a), key(b)}] = s.velocity()[static_cast<std::size_t>(c)][q];
+  }
+  std::vector<double> a;
+  for (const auto& [k, v] : a_of) a.push_back(v);
   const double mid = 0.5 * (a.front() + a.back());
   pos.clear();
   val.clear();
-  for (int j = 0; j < lay.n(along); ++j) {
-    std::vector<double> f;
-    for (int i = 0; i < lay.n(across); ++i) {
-      std::array<int, 3> p{0, 0, 0};
-      p[static_cast<std::size_t>(across)] = i;
-      p[static_cast<std::size_t>(along)] = j;
-      f.push_back(s.velocity()[static_cast<std::size_t>(c)][lay.index(p[0], p[1], p[2])]);
+  for (const auto& [kb, b] : b_of) {
+    std::vector<double> line;
+    for (const auto& [ka, av] : a_of) {
+      const auto it = f.find({ka, kb});
+      if (it == f.end()) throw Error("cavity check: the grid is not a tensor grid of points");
+      line.push_back(it->second);
     }
-    std::array<int, 3> p{0, 0, 0};
-    p[static_cast<std::size_t>(along)] = j;
-    pos.push_back(geo.coord(along)[lay.index(p[0], p[1], p[2])]);
-    val.push_back(interpolate(a, f, mid));
+    pos.push_back(b);
+    val.push_back(interpolate(a, line, mid));
   }
 }
 }  // namespace

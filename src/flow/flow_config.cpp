@@ -48,7 +48,7 @@ const bool declared = [] {
   r.add(SectionSchema("flow.grid", "Grid of the flow run: a box, or the [grid] generator's")
             .add(KeySpec::string("source", "box",
                                  "box: the keys below; generator: the grid that [grid] and its "
-                                 "sub-section describe (one block)")
+                                 "sub-section describe")
                      .choices({"box", "generator"}))
             .add(KeySpec::integers("points", {33, 33, 2}, "points in i, j, k").length(3))
             .add(KeySpec::reals("lower", {0.0, 0.0, 0.0}, "m", "lower corner").length(3))
@@ -59,7 +59,12 @@ const bool declared = [] {
                      .range(0.0, 5.0))
             .add(KeySpec::boolean("thin", true,
                                   "periodic k faces: one cell thick, 2D flow (box, or a "
-                                  "generated block with 2 points in k)")));
+                                  "generated block with 2 points in k)"))
+            .add(KeySpec::integers("split", {1, 1, 1},
+                                   "sub-blocks in i, j, k: the block is cut into blocks joined "
+                                   "by point-matched interfaces (the same answer, to the linear "
+                                   "solvers' tolerance)")
+                     .length(3)));
   r.add(SectionSchema("flow.boundary",
                       "Condition on a grid patch (box faces: imin, imax, jmin, jmax, kmin, kmax)",
                       true)
@@ -228,6 +233,11 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.box.clustering = {cl[0], cl[1]};
   spec.box.thin = g.boolean("thin");
   spec.from_generator = g.string("source") == "generator";
+  const auto split = g.integers("split");
+  for (std::size_t d = 0; d < 3; ++d) {
+    if (split[d] < 1) g.fail("split", "every direction needs at least 1 part");
+    spec.split[d] = static_cast<int>(split[d]);
+  }
 
   for (const Section& b : config.list("flow.boundary")) {
     BoundaryCondition bc;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <vector>
 
@@ -49,7 +50,8 @@ struct InitialSpec {
 
 struct FlowCaseSpec {
   BoxSpec box;
-  bool from_generator = false;  ///< the grid of [grid] (carena::grid::generate_grid) instead
+  std::array<int, 3> split{1, 1, 1};  ///< sub-blocks in i, j, k (grid::split_block)
+  bool from_generator = false;        ///< the grid of [grid] (carena::grid::generate_grid) instead
   std::vector<BoundaryCondition> boundaries;
   FlowSettings settings;
   double t_end = 1.0;

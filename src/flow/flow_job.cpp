@@ -25,6 +25,7 @@
 #include "flow/flow_solver.hpp"
 #include "forces/shedding.hpp"
 #include "grid/grid_case.hpp"
+#include "grid/split.hpp"
 #include "io/checkpoint.hpp"
 #include "io/checkpoint_folder.hpp"
 #include "io/csv_writer.hpp"
@@ -43,12 +44,8 @@ class FlowJob : public Job {
     spec_ = read_flow_config(config);
     if (spec_.from_generator) {
       grid_ = grid::generate_grid(config);
-      if (grid_.blocks.size() != 1)
-        config.section("flow.grid")
-            .fail("source", fmt::format("the flow solver takes one block so far; [grid] made {}",
-                                        grid_.blocks.size()));
-      grid::Block& b = grid_.blocks[0];
-      if (spec_.box.thin && b.nk() == 2) {
+      for (grid::Block& b : grid_.blocks) {
+        if (!(spec_.box.thin && b.nk() == 2)) continue;
         // One cell thick: the k faces are periodic to each other (2D flow).
         auto& ps = b.patches();
         ps.erase(std::remove_if(ps.begin(), ps.end(),
@@ -62,7 +59,17 @@ class FlowJob : public Job {
     } else {
       grid_.blocks.push_back(make_box(spec_.box));
     }
-    solver_ = std::make_unique<FlowSolver>(grid_.blocks[0], spec_.boundaries, spec_.settings);
+    if (spec_.split != std::array<int, 3>{1, 1, 1}) {
+      if (grid_.blocks.size() != 1)
+        config.section("flow.grid")
+            .fail("split", fmt::format("splits one block; the grid has {}", grid_.blocks.size()));
+      try {
+        grid_ = grid::split_block(grid_.blocks[0], spec_.split);
+      } catch (const Error& e) {
+        config.section("flow.grid").fail("split", e.what());
+      }
+    }
+    solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings);
   }
 
   void run(RunContext& ctx) override {
@@ -145,8 +152,10 @@ class FlowJob : public Job {
     ctx.summary.set("dt_min", dt_min < 1e300 ? dt_min : last_dt, "s",
                     "smallest time step (the last, shortened one left out)");
     ctx.summary.set("dt_max", dt_max, "s", "largest time step");
-    ctx.summary.set("points", static_cast<double>(solver_->layout().size()), "-",
-                    "stored grid points");
+    ctx.summary.set("points", static_cast<double>(solver_->layout().unknowns()), "-",
+                    "grid points solved for (a point shared by blocks counted once)");
+    ctx.summary.set("blocks", static_cast<double>(solver_->layout().blocks()), "-",
+                    "blocks of the grid");
     if (forces_csv) report_forces(ctx);
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);
@@ -223,33 +232,35 @@ class FlowJob : public Job {
 
   void write_fields(io::VtkWriter& vtk) {
     const auto& lay = solver_->layout();
-    const auto& block = grid_.blocks[0];
-    // expand the stored points to the block's (periodic planes repeated)
-    std::array<std::vector<double>, 4> full;
-    for (auto& f : full) f.assign(block.size(), 0.0);
-    for (int k = 0; k < block.nk(); ++k) {
-      for (int j = 0; j < block.nj(); ++j) {
-        for (int i = 0; i < block.ni(); ++i) {
-          const auto q = lay.stored(0, {i, j, k});
-          const auto b = block.index(i, j, k);
-          for (std::size_t c = 0; c < 3; ++c) full[c][b] = solver_->velocity()[c][q];
-          full[3][b] = solver_->pressure()[q];
+    std::vector<io::VtkBlockFields> fields;
+    grid::Grid placed = grid_;  // on a moving grid, the blocks where they are now
+    for (int bi = 0; bi < lay.blocks(); ++bi) {
+      const auto& block = grid_.blocks[static_cast<std::size_t>(bi)];
+      // expand the stored points to the block's (periodic planes repeated)
+      std::array<std::vector<double>, 4> full;
+      for (auto& f : full) f.assign(block.size(), 0.0);
+      for (int k = 0; k < block.nk(); ++k) {
+        for (int j = 0; j < block.nj(); ++j) {
+          for (int i = 0; i < block.ni(); ++i) {
+            const auto q = lay.stored(bi, {i, j, k});
+            const auto b = block.index(i, j, k);
+            for (std::size_t c = 0; c < 3; ++c) full[c][b] = solver_->velocity()[c][q];
+            full[3][b] = solver_->pressure()[q];
+          }
         }
       }
-    }
-    // on a moving grid, the block where it is now
-    grid::Grid placed = grid_;
-    if (spec_.settings.motion.moving()) {
-      grid::Block& pb = placed.blocks[0];
-      for (std::size_t b = 0; b < pb.size(); ++b) {
-        const Eigen::Vector3d x =
-            solver_->moved({block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]});
-        for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
+      if (spec_.settings.motion.moving()) {
+        grid::Block& pb = placed.blocks[static_cast<std::size_t>(bi)];
+        for (std::size_t b = 0; b < pb.size(); ++b) {
+          const Eigen::Vector3d x =
+              solver_->moved({block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]});
+          for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
+        }
       }
+      fields.push_back({io::VtkField::vector("velocity", full[0], full[1], full[2]),
+                        io::VtkField::scalar("pressure", full[3])});
     }
-    vtk.write(solver_->time(), placed,
-              {{io::VtkField::vector("velocity", full[0], full[1], full[2]),
-                io::VtkField::scalar("pressure", full[3])}});
+    vtk.write(solver_->time(), placed, fields);
   }
 
   /// Force coefficient scale rho V^2 A / 2 (0 without a reference area).
@@ -259,7 +270,7 @@ class FlowJob : public Job {
   }
 
   void record_forces(io::CsvWriter& csv, const StepReport& r) {
-    const forces::Loads l = wall_loads(*solver_, grid_.blocks[0], spec_.forces.loads);
+    const forces::Loads l = wall_loads(*solver_, grid_, spec_.forces.loads);
     std::vector<double> row{static_cast<double>(r.step), r.time};
     for (const Eigen::Vector3d* v :
          {&l.pressure_force, &l.pressure_moment, &l.viscous_force, &l.viscous_moment})

@@ -27,5 +27,9 @@ struct WallLoadsSpec {
 /// carena::Error naming a patch that does not exist or is not a wall.
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
                          const WallLoadsSpec& spec);
+/// Every block of the solver's grid (each block's patches integrate their own cells; sub-blocks
+/// of a split wall share their edge points, so every cell counts once).
+forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
+                         const WallLoadsSpec& spec);
 
 }  // namespace carena::flow

@@ -18,6 +18,7 @@
 #include "flow/cavity_check.hpp"
 #include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
+#include "grid/split.hpp"
 
 namespace carena::flow {
 namespace {
@@ -30,7 +31,8 @@ bool full() {
 CavityCheckResult run_case(const std::string& file, const std::vector<std::string>& overrides) {
   Case config = Case::from_file(std::string(CARENA_SOURCE_DIR) + "/cases/" + file, overrides);
   FlowCaseSpec spec = read_flow_config(config);
-  FlowSolver solver(make_box(spec.box), spec.boundaries, spec.settings);
+  FlowSolver solver(grid::split_block(make_box(spec.box), spec.split), spec.boundaries,
+                    spec.settings);
   solver.set_initial({}, {}, 0.0);
   const long steps = std::lround(spec.t_end / spec.settings.dt);
   for (long s = 0; s < steps; ++s) {
@@ -60,6 +62,23 @@ TEST(FlowCavity, Re100AgainstGhia1982) {
     EXPECT_LE(r.u_error, 0.01);
     EXPECT_LE(r.v_error, 0.01);
   }
+}
+
+// Issue 3: the cavity on 4 blocks matches the 1-block run to 1e-8 (here on one process; the two
+// runs take the same steps to the same steady state, and differ by what the linear solvers'
+// tolerance leaves, 1e-8 relative). Short form 33 x 33, full form 129 x 129.
+TEST(FlowCavity, Re100OnFourBlocksMatchesOneBlock) {
+  const std::string points =
+      full() ? "flow.grid.points=[129, 129, 2]" : "flow.grid.points=[33, 33, 2]";
+  const auto one = run_case("cavity_re100.toml", {points});
+  const auto four = run_case("cavity_re100.toml", {points, "flow.grid.split=[2, 2, 1]"});
+  ASSERT_EQ(one.u.size(), four.u.size());
+  ASSERT_EQ(one.v.size(), four.v.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < one.u.size(); ++i) d = std::max(d, std::abs(one.u[i] - four.u[i]));
+  for (std::size_t i = 0; i < one.v.size(); ++i) d = std::max(d, std::abs(one.v[i] - four.v[i]));
+  std::printf("4 blocks against 1: max centreline difference %.3e\n", d);
+  EXPECT_LE(d, 1e-8);
 }
 
 TEST(FlowCavity, Re1000AgainstGhia1982) {

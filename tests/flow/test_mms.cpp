@@ -15,7 +15,9 @@
 
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "grid/split.hpp"
 #include "mms_solution.hpp"
+#include "multiblock_grids.hpp"
 
 namespace carena::flow {
 namespace {
@@ -26,8 +28,20 @@ struct Errors {
   double u_l2 = 0.0, u_inf = 0.0, p_l2 = 0.0, p_inf = 0.0;
 };
 
+/// The skewed cube of n^3 points: one block, or (two_blocks) split in two along i with the
+/// second block turned a quarter in index space, so that the interface joins different
+/// orientations.
+grid::Grid skewed_grid(int n, bool two_blocks) {
+  const grid::Block cube = test::skewed_cube(n);
+  if (two_blocks) return test::turn_block(grid::split_block(cube, {2, 1, 1}), 1);
+  grid::Grid g;
+  g.blocks.push_back(cube);
+  return g;
+}
+
 std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double t_end,
-                                double rhie_chow_dt = 0.0, double cfl = 0.0) {
+                                double rhie_chow_dt = 0.0, double cfl = 0.0,
+                                bool two_blocks = false) {
   BoundaryCondition bc;
   bc.patch = "mms";
   bc.kind = grid::BoundaryKind::Inflow;
@@ -43,7 +57,7 @@ std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double 
   s.outer_tolerance = 1e-6;
   s.momentum.rtol = 1e-12;
   s.pressure.rtol = 1e-12;
-  auto solver = std::make_unique<FlowSolver>(test::skewed_cube(n), std::vector{bc}, s);
+  auto solver = std::make_unique<FlowSolver>(skewed_grid(n, two_blocks), std::vector{bc}, s);
   solver->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
   solver->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
@@ -69,15 +83,16 @@ Errors errors(const Solution& m, const FlowSolver& s, std::size_t components = 3
               bool free_level = false) {
   double level = 0.0;
   std::size_t count = 0;
+  // the owned points: each point once, also where blocks share it
   for (std::size_t q = 0; q < s.layout().size(); ++q) {
-    if (s.boundaries().is_boundary(q)) continue;
+    if (!s.layout().owned(q) || s.boundaries().is_boundary(q)) continue;
     level += s.pressure()[q] - m.pressure(s.geometry().point(q), s.time());
     ++count;
   }
   level = free_level ? level / static_cast<double>(count) : 0.0;
   Errors e;
   for (std::size_t q = 0; q < s.layout().size(); ++q) {
-    if (s.boundaries().is_boundary(q)) continue;
+    if (!s.layout().owned(q) || s.boundaries().is_boundary(q)) continue;
     const Eigen::Vector3d x = s.geometry().point(q);
     const Eigen::Vector3d ue = m.velocity(x, s.time());
     for (std::size_t c = 0; c < components; ++c) {
@@ -146,6 +161,25 @@ TEST(FlowMms, SpaceOrderOnSkewedStretchedGrid) {
     const double dt = 0.05 * 8.0 / (n - 1);  // dt proportional to h
     e.push_back(errors(m, *run(m, n, dt, t_end)));
     std::printf("n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, dt,
+                e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
+  }
+  expect_space_order(sizes, e);
+}
+
+// The same study on two blocks (the second turned in index space): issue 3 asks for the orders
+// on a 2-block grid too. The discretization across the interface is the one inside a block
+// (tests/flow/test_multiblock.cpp: the two solutions agree to 3e-14), so the orders are those of
+// the one-block grid.
+TEST(FlowMms, SpaceOrderOnTwoBlockGrid) {
+  const Manufactured m;
+  const std::vector<int> sizes =
+      full() ? std::vector<int>{9, 17, 33} : std::vector<int>{13, 17, 21};
+  const double t_end = 0.2;
+  std::vector<Errors> e;
+  for (int n : sizes) {
+    const double dt = 0.05 * 8.0 / (n - 1);
+    e.push_back(errors(m, *run(m, n, dt, t_end, 0.0, 0.0, true)));
+    std::printf("2 blocks, n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, dt,
                 e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
   expect_space_order(sizes, e);
