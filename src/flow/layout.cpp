@@ -14,14 +14,6 @@ bool face_is(const grid::Block& block, grid::Face face, grid::BoundaryKind kind)
   }
   return false;
 }
-bool has_interfaces(const grid::Grid& grid) {
-  for (const auto& b : grid.blocks) {
-    for (const auto& p : b.patches()) {
-      if (p.kind == grid::BoundaryKind::Interface) return true;
-    }
-  }
-  return false;
-}
 }  // namespace
 
 void Layout::add_box(const grid::Block& block, const std::array<int, 3>& lo,
@@ -56,55 +48,137 @@ void Layout::add_box(const grid::Block& block, const std::array<int, 3>& lo,
   boxes_.push_back(x);
 }
 
-Layout::Layout(const grid::Block& block) {
-  add_box(block, {0, 0, 0}, {0, 0, 0});
-  real_.assign(size_, 1);
-  owned_.assign(size_, 1);
-  unknown_.resize(size_);
-  for (std::size_t q = 0; q < size_; ++q) unknown_[q] = static_cast<long>(q);
+namespace {
+grid::Grid one_block(const grid::Block& block) {
+  grid::Grid g;
+  g.blocks.push_back(block);
+  return g;
+}
+}  // namespace
+
+Layout::Layout(const grid::Block& block) : Layout(one_block(block)) {}
+
+Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.comm) {
+  if (comm_ != MPI_COMM_SELF) {  // one process needs no MPI (nor MPI_Init)
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &ranks_);
+  }
+  const auto nblocks = grid.blocks.size();
+  std::vector<int> rank_of(nblocks, rank_);
+  if (!dist.rank_of_block.empty()) {
+    if (dist.rank_of_block.size() != nblocks)
+      throw Error(fmt::format("layout: a distribution of {} blocks for a grid of {}",
+                              dist.rank_of_block.size(), nblocks));
+    rank_of = dist.rank_of_block;
+    for (int r : rank_of) {
+      if (r < 0 || r >= ranks_)
+        throw Error(fmt::format("layout: block on rank {} of {}", r, ranks_));
+    }
+  } else if (ranks_ > 1) {
+    throw Error("layout: several ranks need a distribution of the blocks");
+  }
+  const parallel::BlockHalos h(grid, kHalo);
+  // This rank's boxes, in grid order; where each global storage point lives here (or -1).
+  std::vector<long> local(h.size(), -1);
+  for (int b = 0; b < h.blocks(); ++b) {
+    if (rank_of[static_cast<std::size_t>(b)] != rank_) continue;
+    const auto& hb = h.box(b);
+    add_box(grid.blocks[static_cast<std::size_t>(b)], hb.lo, hb.hi);
+    boxes_.back().grid_block = b;
+    for (std::size_t i = 0; i < hb.size(); ++i)
+      local[hb.offset + i] = static_cast<long>(boxes_.back().offset + i);
+  }
+  // The block of every global storage point, and its rank.
+  std::vector<int> block_of(h.size(), 0);
+  for (int b = 0; b < h.blocks(); ++b) {
+    const auto& hb = h.box(b);
+    std::fill(block_of.begin() + static_cast<long>(hb.offset),
+              block_of.begin() + static_cast<long>(hb.offset + hb.size()), b);
+  }
+  const auto rank_at = [&](std::size_t g) {
+    return rank_of[static_cast<std::size_t>(block_of[g])];
+  };
+  // Unknowns numbered rank after rank, each rank's in storage order.
+  std::vector<long> count(static_cast<std::size_t>(ranks_), 0);
+  std::vector<long> global(h.size(), -1);
+  for (std::size_t g = 0; g < h.size(); ++g) {
+    if (h.owned(g)) global[g] = count[static_cast<std::size_t>(rank_at(g))]++;
+  }
+  std::vector<long> first(static_cast<std::size_t>(ranks_) + 1, 0);
+  for (std::size_t r = 0; r < count.size(); ++r) first[r + 1] = first[r] + count[r];
+  for (std::size_t g = 0; g < h.size(); ++g) {
+    if (h.owned(g)) global[g] += first[static_cast<std::size_t>(rank_at(g))];
+  }
+  for (std::size_t g = 0; g < h.size(); ++g) {
+    if (h.source(g) >= 0) global[g] = global[static_cast<std::size_t>(h.source(g))];
+  }
+  first_unknown_ = first[static_cast<std::size_t>(rank_)];
+  unknowns_ = static_cast<std::size_t>(count[static_cast<std::size_t>(rank_)]);
+  global_unknowns_ = static_cast<std::size_t>(first.back());
+  real_.assign(size_, 0);
+  owned_.assign(size_, 0);
+  unknown_.assign(size_, -1);
   source_.assign(size_, -1);
-  unknowns_ = size_;
+  std::vector<std::vector<std::size_t>> recv(static_cast<std::size_t>(ranks_)),
+      send(static_cast<std::size_t>(ranks_));
+  for (std::size_t g = 0; g < h.size(); ++g) {
+    const long q = local[g];
+    if (q >= 0) {
+      const auto uq = static_cast<std::size_t>(q);
+      const auto [b, p] = h.locate(g);
+      real_[uq] = h.box(b).is_real(p) ? 1 : 0;
+      owned_[uq] = h.owned(g) ? 1 : 0;
+      unknown_[uq] = global[g];
+      const long s = h.source(g);
+      if (s < 0) continue;
+      const long ls = local[static_cast<std::size_t>(s)];
+      if (ls >= 0) {
+        source_[uq] = ls;
+        copies_.push_back(uq);
+      } else {
+        recv[static_cast<std::size_t>(rank_at(static_cast<std::size_t>(s)))].push_back(uq);
+      }
+    } else if (h.source(g) >= 0) {
+      // another rank's copy: this rank sends it when it owns the source
+      const long ls = local[static_cast<std::size_t>(h.source(g))];
+      if (ls >= 0)
+        send[static_cast<std::size_t>(rank_at(g))].push_back(static_cast<std::size_t>(ls));
+    }
+  }
+  for (int r = 0; r < ranks_; ++r) {
+    const auto ur = static_cast<std::size_t>(r);
+    if (recv[ur].empty() && send[ur].empty()) continue;
+    peers_.push_back({r, std::move(send[ur]), std::move(recv[ur])});
+  }
   finish();
 }
 
 void Layout::finish() {
   owned_points_.assign(unknowns_, 0);
   for (std::size_t q = 0; q < size_; ++q) {
-    if (owned_[q]) owned_points_[static_cast<std::size_t>(unknown_[q])] = q;
+    if (owned_[q]) owned_points_[static_cast<std::size_t>(unknown_[q] - first_unknown_)] = q;
   }
 }
 
-Layout::Layout(const grid::Grid& grid) {
-  if (!has_interfaces(grid)) {
-    for (const auto& b : grid.blocks) add_box(b, {0, 0, 0}, {0, 0, 0});
-    real_.assign(size_, 1);
-    owned_.assign(size_, 1);
-    unknown_.resize(size_);
-    for (std::size_t q = 0; q < size_; ++q) unknown_[q] = static_cast<long>(q);
-    source_.assign(size_, -1);
-    unknowns_ = size_;
-    finish();
-    return;
-  }
-  const parallel::BlockHalos h(grid, kHalo);
-  for (int b = 0; b < h.blocks(); ++b) {
-    add_box(grid.blocks[static_cast<std::size_t>(b)], h.box(b).lo, h.box(b).hi);
-  }
-  if (size_ != h.size()) throw Error("layout: the halo storage differs from the layout's");
-  real_.assign(size_, 0);
-  owned_.assign(size_, 0);
-  unknown_.resize(size_);
-  source_.resize(size_);
-  for (std::size_t q = 0; q < size_; ++q) {
-    const auto [b, p] = h.locate(q);
-    real_[q] = h.box(b).is_real(p) ? 1 : 0;
-    owned_[q] = h.owned(q) ? 1 : 0;
-    unknown_[q] = h.unknown(q);
-    source_[q] = h.source(q);
-    if (source_[q] >= 0) copies_.push_back(q);
-  }
-  unknowns_ = h.unknowns();
-  finish();
+double Layout::sum(double v) const {
+  if (ranks_ == 1) return v;
+  double out = 0.0;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return out;
+}
+
+double Layout::max(double v) const {
+  if (ranks_ == 1) return v;
+  double out = 0.0;
+  MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return out;
+}
+
+long Layout::min(long v) const {
+  if (ranks_ == 1) return v;
+  long out = 0;
+  MPI_Allreduce(&v, &out, 1, MPI_LONG, MPI_MIN, comm_);
+  return out;
 }
 
 Ijk Layout::ijk(std::size_t index) const {
@@ -149,6 +223,34 @@ void Layout::exchange(std::vector<double>& field) const {
                             field.size(), size_));
   }
   for (std::size_t q : copies_) field[q] = field[static_cast<std::size_t>(source_[q])];
+  if (peers_.empty()) return;
+  std::vector<std::vector<double>> out(peers_.size()), in(peers_.size());
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * peers_.size());
+  constexpr int kTag = 4711;
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    const Peer& peer = peers_[i];
+    in[i].resize(peer.recv.size());
+    if (!in[i].empty()) {
+      requests.emplace_back();
+      MPI_Irecv(in[i].data(), static_cast<int>(in[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
+                &requests.back());
+    }
+  }
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    const Peer& peer = peers_[i];
+    out[i].resize(peer.send.size());
+    for (std::size_t k = 0; k < peer.send.size(); ++k) out[i][k] = field[peer.send[k]];
+    if (!out[i].empty()) {
+      requests.emplace_back();
+      MPI_Isend(out[i].data(), static_cast<int>(out[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
+                &requests.back());
+    }
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    for (std::size_t k = 0; k < peers_[i].recv.size(); ++k) field[peers_[i].recv[k]] = in[i][k];
+  }
 }
 
 }  // namespace carena::flow

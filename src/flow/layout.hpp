@@ -9,6 +9,8 @@
 // the solver goes through this class.
 #pragma once
 
+#include <mpi.h>
+
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
@@ -32,6 +34,13 @@ struct Ijk {
   int operator[](std::size_t d) const { return v[d]; }
 };
 
+/// Which rank holds each block (parallel::decompose), over a communicator. The default: one
+/// process holds every block.
+struct Distribution {
+  MPI_Comm comm = MPI_COMM_SELF;
+  std::vector<int> rank_of_block;  ///< empty: every block on this rank
+};
+
 class Layout {
  public:
   /// Halo planes across interfaces: enough for the metrics of the first halo plane to be those
@@ -41,11 +50,14 @@ class Layout {
   Layout() = default;
   /// One block (periodic directions are those whose min and max faces are both Periodic).
   explicit Layout(const grid::Block& block);
-  /// Every block of the grid, joined through its Interface patches. Throws carena::Error for
-  /// interfaces that are not point-matched.
-  explicit Layout(const grid::Grid& grid);
+  /// Every block of the grid, joined through its Interface patches; with a distribution, the
+  /// blocks of this rank (the copies of points that other ranks own come through MPI in
+  /// exchange()). Throws carena::Error for interfaces that are not point-matched.
+  explicit Layout(const grid::Grid& grid, const Distribution& distribution = {});
 
+  /// The blocks this rank holds (layout block b is grid block grid_block(b)).
   int blocks() const { return static_cast<int>(boxes_.size()); }
+  int grid_block(int b) const { return box(b).grid_block; }
   const std::string& block_name(int b) const { return box(b).name; }
   /// Number of a block's own stored planes in each direction (halo planes not counted).
   int n(int b, int d) const { return box(b).n[static_cast<std::size_t>(d)]; }
@@ -114,19 +126,31 @@ class Layout {
   bool empty(std::size_t q) const { return unknown_[q] < 0; }
   /// A point whose row the implicit systems solve (not a copy of another block's point).
   bool owned(std::size_t q) const { return owned_[q] != 0; }
-  /// The unknown (row of the implicit systems) a stored point stands for: its owner's.
+  /// The unknown (global row of the implicit systems) a stored point stands for: its owner's.
+  /// Each rank's unknowns are contiguous, from first_unknown().
   long unknown(std::size_t q) const { return unknown_[q]; }
+  /// This rank's unknowns (its owned points), and all ranks'.
   std::size_t unknowns() const { return unknowns_; }
+  std::size_t global_unknowns() const { return global_unknowns_; }
+  long first_unknown() const { return first_unknown_; }
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+  /// Sums, maxima and minima over the ranks (the value itself on one process).
+  double sum(double v) const;
+  double max(double v) const;
+  long min(long v) const;
   /// The owned points in the order of their unknowns.
   const std::vector<std::size_t>& owned_points() const { return owned_points_; }
   /// Whether some points are copies (halos or shared interface points).
-  bool has_copies() const { return !copies_.empty(); }
+  bool has_copies() const { return !copies_.empty() || !peers_.empty(); }
   /// Sets every copy to its owner's value (the halo exchange).
   void exchange(std::vector<double>& field) const;
 
  private:
   struct Box {
     std::string name;
+    int grid_block = 0;
     std::array<int, 3> n{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
     std::array<std::size_t, 3> stride{1, 0, 0};
     std::array<bool, 3> periodic{false, false, false};
@@ -156,7 +180,15 @@ class Layout {
   std::vector<char> real_, owned_;
   std::vector<long> unknown_, source_;
   std::vector<std::size_t> copies_, owned_points_;
-  std::size_t unknowns_ = 0;
+  struct Peer {
+    int rank = 0;
+    std::vector<std::size_t> send, recv;  ///< local points sent, local copies received
+  };
+  std::vector<Peer> peers_;
+  std::size_t unknowns_ = 0, global_unknowns_ = 0;
+  long first_unknown_ = 0;
+  MPI_Comm comm_ = MPI_COMM_SELF;
+  int rank_ = 0, ranks_ = 1;
   void finish();
 };
 

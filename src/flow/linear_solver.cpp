@@ -12,10 +12,8 @@ struct LinearSolver::Impl {
   Vec b = nullptr, x = nullptr;
   KSP ksp = nullptr;
   std::vector<int> ptr, cols;
-  std::vector<PetscInt> slot;  ///< where SparseRows entry k lives in the AIJ value array
   PetscInt n = 0;
-  double rtol = 0.0;    ///< the tolerance the KSP holds now
-  bool merged = false;  ///< some entries share a slot
+  double rtol = 0.0;  ///< the tolerance the KSP holds now
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -36,28 +34,42 @@ void LinearSolver::set_matrix(const SparseRows& m) {
   if (!first && (m.ptr() != s.ptr || m.cols() != s.cols)) {
     throw Error("linear solver '" + name_ + "': the matrix pattern changed");
   }
-  // Row and column of a stored point in the system (its owner's unknown with a layout).
-  const auto unknown = [&](std::size_t q) -> PetscInt {
-    return layout_ ? static_cast<PetscInt>(layout_->unknown(q)) : static_cast<PetscInt>(q);
-  };
   if (first) {
+    // Row and column of a stored point in the system (its owner's global unknown with a
+    // layout). The entries go to PETSc as coordinates (COO): entries that meet in one place,
+    // a copy's column and its owner's, are summed.
+    const auto unknown = [&](std::size_t q) -> PetscInt {
+      return layout_ ? static_cast<PetscInt>(layout_->unknown(q)) : static_cast<PetscInt>(q);
+    };
     if (layout_ && layout_->size() != m.rows()) {
       throw Error("linear solver '" + name_ + "': the matrix has " + std::to_string(m.rows()) +
                   " rows, the layout stores " + std::to_string(layout_->size()) + " points");
     }
+    const MPI_Comm comm = layout_ ? layout_->comm() : PETSC_COMM_SELF;
     s.n = static_cast<PetscInt>(layout_ ? layout_->unknowns() : m.rows());
-    std::vector<PetscInt> nnz(static_cast<std::size_t>(s.n), 0);
+    const auto global = static_cast<PetscInt>(layout_ ? layout_->global_unknowns() : m.rows());
+    std::vector<PetscInt> ci, cj;
+    ci.reserve(m.cols().size());
+    cj.reserve(m.cols().size());
     for (std::size_t r = 0; r < m.rows(); ++r) {
-      const int count = m.ptr()[r + 1] - m.ptr()[r];
-      if (count == 0) continue;
+      const int begin = m.ptr()[r], end = m.ptr()[r + 1];
+      if (begin == end) continue;
       if (layout_ && !layout_->owned(r)) {
         throw Error("linear solver '" + name_ + "': a row for a point that is not owned");
       }
-      nnz[static_cast<std::size_t>(unknown(r))] = count;
+      for (int k = begin; k < end; ++k) {
+        ci.push_back(unknown(r));
+        cj.push_back(unknown(static_cast<std::size_t>(m.cols()[static_cast<std::size_t>(k)])));
+      }
     }
-    petsc_check(MatCreateSeqAIJ(PETSC_COMM_SELF, s.n, s.n, 0, nnz.data(), &s.a), "MatCreateSeqAIJ");
+    petsc_check(MatCreate(comm, &s.a), "MatCreate");
+    petsc_check(MatSetSizes(s.a, s.n, s.n, global, global), "MatSetSizes");
+    petsc_check(MatSetType(s.a, MATAIJ), "MatSetType");
+    petsc_check(
+        MatSetPreallocationCOO(s.a, static_cast<PetscCount>(ci.size()), ci.data(), cj.data()),
+        "MatSetPreallocationCOO");
     petsc_check(MatCreateVecs(s.a, &s.x, &s.b), "MatCreateVecs");
-    petsc_check(KSPCreate(PETSC_COMM_SELF, &s.ksp), "KSPCreate");
+    petsc_check(KSPCreate(comm, &s.ksp), "KSPCreate");
     petsc_check(KSPSetType(s.ksp, settings_.ksp.c_str()), "KSPSetType");
     PC pc = nullptr;
     petsc_check(KSPGetPC(s.ksp, &pc), "KSPGetPC");
@@ -85,65 +97,8 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     s.rtol = static_cast<double>(held);
     s.ptr = m.ptr();
     s.cols = m.cols();
-    std::vector<PetscInt> cols;
-    for (std::size_t r = 0; r < m.rows(); ++r) {
-      const int begin = m.ptr()[r];
-      const PetscInt count = m.ptr()[r + 1] - begin;
-      if (count == 0) continue;
-      const PetscInt row = unknown(r);
-      cols.resize(static_cast<std::size_t>(count));
-      for (PetscInt k = 0; k < count; ++k) {
-        cols[static_cast<std::size_t>(k)] =
-            unknown(static_cast<std::size_t>(m.cols()[static_cast<std::size_t>(begin + k)]));
-      }
-      petsc_check(
-          MatSetValues(s.a, 1, &row, count, cols.data(), m.values().data() + begin, ADD_VALUES),
-          "MatSetValues");
-    }
-    petsc_check(MatAssemblyBegin(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-    petsc_check(MatAssemblyEnd(s.a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-    // The pattern never changes: map each entry to its place in PETSc's (column-sorted) rows
-    // once, so that later matrices are copied straight into the value array.
-    PetscInt rows = 0;
-    const PetscInt *ia = nullptr, *ja = nullptr;
-    PetscBool done = PETSC_FALSE;
-    petsc_check(MatGetRowIJ(s.a, 0, PETSC_FALSE, PETSC_FALSE, &rows, &ia, &ja, &done),
-                "MatGetRowIJ");
-    if (!done || rows != s.n) throw Error("linear solver '" + name_ + "': no row structure");
-    s.slot.assign(m.cols().size(), -1);
-    for (std::size_t sr = 0; sr < m.rows(); ++sr) {
-      if (m.ptr()[sr + 1] == m.ptr()[sr]) continue;
-      const PetscInt r = unknown(sr);
-      for (int k = m.ptr()[sr]; k < m.ptr()[sr + 1]; ++k) {
-        const PetscInt col =
-            unknown(static_cast<std::size_t>(m.cols()[static_cast<std::size_t>(k)]));
-        for (PetscInt q = ia[r]; q < ia[r + 1]; ++q) {
-          if (ja[q] == col) s.slot[static_cast<std::size_t>(k)] = q;
-        }
-        if (s.slot[static_cast<std::size_t>(k)] < 0)
-          throw Error("linear solver '" + name_ + "': an entry is missing from the matrix");
-      }
-    }
-    petsc_check(MatRestoreRowIJ(s.a, 0, PETSC_FALSE, PETSC_FALSE, &rows, &ia, &ja, &done),
-                "MatRestoreRowIJ");
-    std::vector<char> seen(m.cols().size(), 0);
-    for (const PetscInt k : s.slot) {
-      auto& f = seen[static_cast<std::size_t>(k)];
-      if (f) s.merged = true;
-      f = 1;
-    }
-  } else {
-    PetscScalar* v = nullptr;
-    petsc_check(MatSeqAIJGetArray(s.a, &v), "MatSeqAIJGetArray");
-    const auto& values = m.values();
-    if (s.merged) {  // copies' columns share their owner's entry
-      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = 0.0;
-      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] += values[k];
-    } else {
-      for (std::size_t k = 0; k < values.size(); ++k) v[s.slot[k]] = values[k];
-    }
-    petsc_check(MatSeqAIJRestoreArray(s.a, &v), "MatSeqAIJRestoreArray");
   }
+  petsc_check(MatSetValuesCOO(s.a, m.values().data(), INSERT_VALUES), "MatSetValuesCOO");
   petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
 }
 
