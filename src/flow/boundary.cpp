@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -50,7 +51,7 @@ BoundaryMap::BoundaryMap(
   point_of_.assign(lay.size(), -1);
   std::vector<int> best(lay.size(), -1);
   for (int blk = 0; blk < lay.blocks(); ++blk) {
-    const grid::Block& block = grid.blocks[static_cast<std::size_t>(blk)];
+    const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const auto& patch : block.patches()) {
       if (patch.kind == grid::BoundaryKind::Periodic || patch.kind == grid::BoundaryKind::Interface)
         continue;
@@ -120,9 +121,10 @@ BoundaryMap::BoundaryMap(
   if (lay.has_copies()) {
     // A copy next to an interior point stands for its owner, which must be interior too: the
     // face between them is then an interior face.
+    // (owners on this rank; a copy of another rank's point is not checked)
     std::vector<std::size_t> owner(lay.unknowns(), 0);
     for (std::size_t q = 0; q < lay.size(); ++q) {
-      if (lay.owned(q)) owner[static_cast<std::size_t>(lay.unknown(q))] = q;
+      if (lay.owned(q)) owner[static_cast<std::size_t>(lay.unknown(q) - lay.first_unknown())] = q;
     }
     for (std::size_t q = 0; q < lay.size(); ++q) {
       if (!lay.owned(q) || point_of_[q] >= 0) continue;
@@ -131,8 +133,9 @@ BoundaryMap::BoundaryMap(
         for (int s = -1; s <= 1; s += 2) {
           const long m = lay.neighbour(p, d, s);
           if (m < 0 || lay.owned(static_cast<std::size_t>(m))) continue;
-          const std::size_t o =
-              owner[static_cast<std::size_t>(lay.unknown(static_cast<std::size_t>(m)))];
+          const long u = lay.unknown(static_cast<std::size_t>(m)) - lay.first_unknown();
+          if (u < 0 || u >= static_cast<long>(lay.unknowns())) continue;
+          const std::size_t o = owner[static_cast<std::size_t>(u)];
           if (point_of_[o] < 0) continue;
           throw Error(point_text(lay, p) +
                       ": an interior point whose neighbour across an interface is the boundary "

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -33,9 +34,9 @@ FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> 
     : FlowSolver(one_block(block), std::move(conditions), std::move(settings)) {}
 
 FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> conditions,
-                       FlowSettings settings)
+                       FlowSettings settings, const Distribution& distribution)
     : block_name_(names(grid)),
-      geo_(grid, Layout(grid)),
+      geo_(grid, Layout(grid, distribution)),
       bcs_(grid, geo_, std::move(conditions),
            [m = settings.motion](const Eigen::Vector3d& x) { return m.point_velocity(x, 0.0); }),
       settings_(std::move(settings)),
@@ -175,8 +176,8 @@ void FlowSolver::solve_momentum() {
     const auto r = solver.solve(rhs, u_[uc]);
     report_.momentum_iterations += r.iterations;
   }
-  residual = std::sqrt(residual);
-  scale = std::sqrt(scale);
+  residual = std::sqrt(geo_.layout().sum(residual));
+  scale = std::sqrt(geo_.layout().sum(scale));
   if (!std::isfinite(residual)) {
     check_fields("before the momentum solve");
     throw NumericalError(fmt::format(
@@ -202,7 +203,7 @@ void FlowSolver::solve_pressure() {
   auto div = projection_->divergence(u_, p_, a);
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
-  report_.continuity_residual = mx;
+  report_.continuity_residual = geo_.layout().max(mx);
   // The step's last outer iteration (the loop in step() ends after it) solves to the pressure
   // solver's rtol; the ones before it, which the next correction supersedes, may stop earlier.
   const bool last = (report_.outer > 0 && report_.momentum_residual < settings_.outer_tolerance) ||
@@ -213,34 +214,52 @@ void FlowSolver::solve_pressure() {
 }
 
 void FlowSolver::check_fields(const char* where) const {
+  // Collective on several ranks: every rank stops with the message of the lowest rank that
+  // found a NaN/Inf, or else of the rank with the largest speed when it exceeds the limit.
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   std::size_t worst = 0;
   double top = -1.0;
-  auto fail = [&](std::size_t q, const std::string& what) {
+  const auto describe = [&](std::size_t q, const std::string& what) {
     const auto ijk = lay.ijk(q);
     const Eigen::Vector3d x = geo_.point(q);
-    throw NumericalError(fmt::format(
+    return fmt::format(
         "flow diverged at step {} (t = {}), outer iteration {}, {}: {} at block '{}' point "
         "(i, j, k) = ({}, {}, {}), x = ({:.6g}, {:.6g}, {:.6g})",
         step_ + 1, inputs_.time, report_.outer + 1, where, what, lay.block_name(ijk.block), ijk[0],
-        ijk[1], ijk[2], x.x(), x.y(), x.z()));
+        ijk[1], ijk[2], x.x(), x.y(), x.z());
   };
-  for (std::size_t q = 0; q < n; ++q) {
+  std::string bad;
+  for (std::size_t q = 0; q < n && bad.empty(); ++q) {
     if (!lay.real(q)) continue;
-    for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t c = 0; c < 3 && bad.empty(); ++c)
       if (!std::isfinite(u_[c][q]))
-        fail(q, fmt::format("velocity component {} is {}", "xyz"[c], u_[c][q]));
-    if (!std::isfinite(p_[q])) fail(q, fmt::format("pressure is {}", p_[q]));
+        bad = describe(q, fmt::format("velocity component {} is {}", "xyz"[c], u_[c][q]));
+    if (bad.empty() && !std::isfinite(p_[q]))
+      bad = describe(q, fmt::format("pressure is {}", p_[q]));
     const double speed = std::sqrt(u_[0][q] * u_[0][q] + u_[1][q] * u_[1][q] + u_[2][q] * u_[2][q]);
     if (speed > top) {
       top = speed;
       worst = q;
     }
   }
-  if (top > settings_.velocity_limit)
-    fail(worst, fmt::format("the speed {:.6g} m/s exceeds flow.velocity_limit = {:.6g} m/s", top,
-                            settings_.velocity_limit));
+  const long none = std::numeric_limits<long>::max();
+  const long first_bad = lay.min(bad.empty() ? none : lay.rank());
+  if (first_bad != none) {
+    lay.broadcast(bad, static_cast<int>(first_bad));
+    throw NumericalError(bad);
+  }
+  const double global_top = lay.max(top);
+  if (global_top > settings_.velocity_limit) {
+    const long at = lay.min(top == global_top ? lay.rank() : none);
+    std::string msg;
+    if (at == lay.rank())
+      msg = describe(worst, fmt::format("the speed {:.6g} m/s exceeds flow.velocity_limit = "
+                                        "{:.6g} m/s",
+                                        top, settings_.velocity_limit));
+    lay.broadcast(msg, static_cast<int>(at));
+    throw NumericalError(msg);
+  }
 }
 
 double FlowSolver::max_index_speed() {
@@ -249,7 +268,7 @@ double FlowSolver::max_index_speed() {
   for (std::size_t q = 0; q < geo_.layout().size(); ++q)
     top =
         std::max(top, std::abs(contra_[0][q]) + std::abs(contra_[1][q]) + std::abs(contra_[2][q]));
-  return top;
+  return geo_.layout().max(top);
 }
 
 StepReport FlowSolver::step(double dt_limit) {

@@ -83,9 +83,11 @@ class FlowSolver {
  public:
   FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> conditions,
              FlowSettings settings);
-  /// Every block of the grid, joined through its point-matched interfaces (flow::Layout).
+  /// Every block of the grid, joined through its point-matched interfaces (flow::Layout); with
+  /// a distribution, this rank's blocks (every rank constructs and steps its solver together:
+  /// the linear solves, exchanges and norms are collective).
   FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> conditions,
-             FlowSettings settings);
+             FlowSettings settings, const Distribution& distribution = {});
 
   void set_initial(const VectorFunction& velocity, const ScalarFunction& pressure, double t0);
   /// A momentum source evaluated at t^(n+1) at every point each step (manufactured solutions).

@@ -25,7 +25,8 @@ Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layou
     x.assign(n, 0.0);
     for (std::size_t q = 0; q < n; ++q) {
       if (!layout_.real(q)) continue;
-      const auto& block = grid.blocks[static_cast<std::size_t>(layout_.ijk(q).block)];
+      const auto& block =
+          grid.blocks[static_cast<std::size_t>(layout_.grid_block(layout_.ijk(q).block))];
       x[q] = block.coord(c)[layout_.block_index(block, q)];
     }
     layout_.exchange(x);  // halo points: the coordinates of the block across

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "flow/petsc_session.hpp"
 #include "parallel/halo.hpp"
 
 namespace carena::flow {
@@ -60,6 +61,7 @@ Layout::Layout(const grid::Block& block) : Layout(one_block(block)) {}
 
 Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.comm) {
   if (comm_ != MPI_COMM_SELF) {  // one process needs no MPI (nor MPI_Init)
+    PetscSession::ensure();
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &ranks_);
   }
@@ -172,6 +174,14 @@ double Layout::max(double v) const {
   double out = 0.0;
   MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
+}
+
+void Layout::broadcast(std::string& text, int root) const {
+  if (ranks_ == 1) return;
+  long n = static_cast<long>(text.size());
+  MPI_Bcast(&n, 1, MPI_LONG, root, comm_);
+  text.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, root, comm_);
 }
 
 long Layout::min(long v) const {

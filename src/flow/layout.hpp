@@ -140,6 +140,8 @@ class Layout {
   double sum(double v) const;
   double max(double v) const;
   long min(long v) const;
+  /// Rank `root`'s text on every rank.
+  void broadcast(std::string& text, int root) const;
   /// The owned points in the order of their unknowns.
   const std::vector<std::size_t>& owned_points() const { return owned_points_; }
   /// Whether some points are copies (halos or shared interface points).

@@ -1,6 +1,7 @@
 #include "flow/projection.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace carena::flow {
 
@@ -21,13 +22,16 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
   // others and the (balanced) boundary fluxes. Holding a boundary point instead does not fix
   // the interior level, and the free constant then shows as a spurious gradient next to that
   // point (measured on a ring: outer iterations that never converge).
-  if (!bcs_.pressure_fixed()) {
-    const Layout& lay = geo_.layout();
+  // On several ranks: the first interior point of the lowest rank that has one.
+  const Layout& lay = geo_.layout();
+  if (!(lay.max(bcs_.pressure_fixed() ? 1.0 : 0.0) > 0.0)) {
     for (std::size_t q = 0; q < lay.size(); ++q) {
       if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
       pinned_ = static_cast<long>(q);
       break;
     }
+    const long none = std::numeric_limits<long>::max();
+    if (lay.min(pinned_ >= 0 ? lay.rank() : none) != lay.rank()) pinned_ = -1;
     for (const auto& bp : bcs_.points()) {
       if (!bp.balances_outflow()) continue;
       const auto n1 = uz(lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward));
@@ -36,6 +40,7 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
                               geo_.b(bp.direction, 2)[bp.node]);
       balance_area_ += b.norm();
     }
+    balance_area_ = lay.sum(balance_area_);
   }
   build_matrix();
 }
@@ -47,6 +52,7 @@ double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
   const auto div = divergence(u, p, a);
   double net = 0.0;
   for (double v : div) net += v;
+  net = geo_.layout().sum(net);
   const double delta = -net / balance_area_;
   for (const auto& bp : bcs_.points()) {
     if (!bp.balances_outflow()) continue;

@@ -49,7 +49,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
 
   forces::Loads total;
   for (int blk = 0; blk < lay.blocks(); ++blk) {
-    const grid::Block& block = grid.blocks[static_cast<std::size_t>(blk)];
+    const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const grid::Patch& patch : block.patches()) {
       if (patch.kind != grid::BoundaryKind::Wall) continue;
       if (!spec.patches.empty() &&

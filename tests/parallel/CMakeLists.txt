@@ -1,1 +1,16 @@
 carena_add_gtest(test_parallel LABELS unit SOURCES test_halo.cpp PARTS core grid parallel)
+
+# The flow solver over two MPI ranks against one process (mpirun -np 2; regression label, so
+# the sanitizer run of the unit tests leaves MPI out). CI runs as root: OpenMPI needs leave.
+find_package(MPI REQUIRED COMPONENTS C)
+add_executable(test_mpi_flow test_mpi_flow.cpp ../flow/mms_solution.cpp)
+target_link_libraries(test_mpi_flow PRIVATE carena_core carena_grid carena_parallel carena_io
+  carena_forces carena_flow GTest::gtest GTest::gtest_main Threads::Threads)
+target_include_directories(test_mpi_flow PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+carena_set_warnings(test_mpi_flow)
+add_test(NAME parallel.flow_on_two_ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+    $<TARGET_FILE:test_mpi_flow>)
+set_tests_properties(parallel.flow_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  FAIL_REGULAR_EXPRESSION "FAILED|Skipped|SKIPPED")

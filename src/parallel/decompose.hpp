@@ -1,0 +1,27 @@
+// Blocks over MPI ranks: the largest block first, each to the rank with the fewest points so far
+// (longest-processing-time list scheduling, within 4/3 of the best balance). Blocks are not cut
+// here: grid::split_block makes sub-blocks first when there are fewer blocks than ranks or
+// they balance badly.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "grid/block.hpp"
+
+namespace carena::parallel {
+
+struct Decomposition {
+  std::vector<int> rank_of_block;
+  std::vector<std::size_t> points;  ///< per rank
+  /// Largest rank load over the mean (1 is perfect balance).
+  double imbalance() const;
+  /// One line per rank: its blocks and points, then the imbalance (the load-balance report).
+  std::string report(const grid::Grid& grid) const;
+};
+
+/// Throws carena::Error when there are fewer blocks than ranks.
+Decomposition decompose(const grid::Grid& grid, int ranks);
+
+}  // namespace carena::parallel

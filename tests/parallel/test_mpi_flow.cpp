@@ -1,0 +1,160 @@
+// The flow solver over MPI ranks (run by CTest under mpirun -np 2; on one process the tests
+// skip): a grid split into blocks and distributed over the ranks must give the answer of one
+// process on the one-block grid to the linear solvers' tolerance (issue 3: "a run on 1 rank and
+// on 2 ranks gives the same answer"). Each rank compares its own points with a one-process
+// solve of the whole grid that it runs alongside (PETSc on MPI_COMM_SELF), matched through the
+// coordinates; the largest difference over the ranks is checked.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "../flow/mms_solution.hpp"
+#include "../flow/multiblock_grids.hpp"
+#include "flow/box_grid.hpp"
+#include "flow/flow_solver.hpp"
+#include "flow/petsc_session.hpp"
+#include "grid/split.hpp"
+#include "parallel/decompose.hpp"
+
+namespace carena::flow {
+namespace {
+
+int world_size() {
+  PetscSession::ensure();
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+using Key = std::tuple<long, long, long>;
+Key key(const Eigen::Vector3d& x) {
+  return {std::lround(x.x() * 1e8), std::lround(x.y() * 1e8), std::lround(x.z() * 1e8)};
+}
+
+/// Largest difference in velocity and pressure over every rank's own points, against the
+/// one-process solution `serial`.
+std::array<double, 2> difference(const FlowSolver& serial, const FlowSolver& par) {
+  std::map<Key, std::size_t> at;
+  for (std::size_t q = 0; q < serial.layout().size(); ++q) {
+    if (serial.layout().owned(q)) at[key(serial.geometry().point(q))] = q;
+  }
+  std::array<double, 2> d{0.0, 0.0};
+  long missing = 0;
+  for (std::size_t q = 0; q < par.layout().size(); ++q) {
+    if (!par.layout().real(q)) continue;
+    const auto it = at.find(key(par.geometry().point(q)));
+    if (it == at.end()) {
+      ++missing;
+      continue;
+    }
+    for (std::size_t c = 0; c < 3; ++c)
+      d[0] = std::max(d[0], std::abs(serial.velocity()[c][it->second] - par.velocity()[c][q]));
+    d[1] = std::max(d[1], std::abs(serial.pressure()[it->second] - par.pressure()[q]));
+  }
+  EXPECT_EQ(missing, 0);
+  std::array<double, 2> global{0.0, 0.0};
+  MPI_Allreduce(d.data(), global.data(), 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return global;
+}
+
+FlowSettings tight(double nu, double dt) {
+  FlowSettings s;
+  s.nu = nu;
+  s.dt = dt;
+  s.max_outer = 6;
+  s.outer_tolerance = 1e-12;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.momentum.atol = 1e-16;
+  s.pressure.atol = 1e-16;
+  return s;
+}
+
+Distribution over_world(const grid::Grid& g) {
+  const auto d = parallel::decompose(g, world_size());
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) std::printf("%s\n", d.report(g).c_str());
+  return {MPI_COMM_WORLD, d.rank_of_block};
+}
+
+// The lid-driven cavity (walls, a pinned pressure level, a periodic thin direction) on 4 blocks
+// over the ranks (issue 3: "the same case on 4 blocks over 2 ranks").
+TEST(MpiFlow, CavityOnFourBlocksOverTheRanksMatchesOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  BoxSpec spec;
+  spec.points = {25, 25, 2};
+  grid::Block box = make_box(spec);
+  box.set_name("cavity");
+  box.patches().clear();
+  box.set_face(grid::Face::IMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::IMax, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "lid");
+  box.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "pz");
+  box.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "pz");
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  BoundaryCondition lid;
+  lid.patch = "lid";
+  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  grid::Grid one;
+  one.blocks.push_back(box);
+  const grid::Grid four = grid::split_block(box, {2, 2, 1});
+  FlowSolver serial(one, {wall, lid}, tight(0.01, 0.05));
+  FlowSolver par(four, {wall, lid}, tight(0.01, 0.05), over_world(four));
+  EXPECT_LT(par.layout().unknowns(), serial.layout().unknowns());
+  serial.set_initial({}, {}, 0.0);
+  par.set_initial({}, {}, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    const auto rs = serial.step();
+    const auto rp = par.step();
+    EXPECT_EQ(rs.outer, rp.outer);
+    EXPECT_NEAR(rs.momentum_residual, rp.momentum_residual, 1e-8);
+  }
+  const auto d = difference(serial, par);
+  std::printf("cavity, 4 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
+  EXPECT_LT(d[0], 1e-9);
+  EXPECT_LT(d[1], 1e-9);
+}
+
+// The manufactured solution on the skewed cube in two blocks, the second turned in index space,
+// one block per rank: an interface of two orientations between ranks.
+TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const test::Manufactured m;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  const grid::Block cube = test::skewed_cube(11);
+  grid::Grid one;
+  one.blocks.push_back(cube);
+  const grid::Grid two = test::turn_block(grid::split_block(cube, {2, 1, 1}), 1);
+  const auto start = [&](FlowSolver& s) {
+    s.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                  [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    s.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+  };
+  FlowSolver serial(one, {bc}, tight(m.nu, 0.02));
+  FlowSolver par(two, {bc}, tight(m.nu, 0.02), over_world(two));
+  start(serial);
+  start(par);
+  for (int k = 0; k < 3; ++k) {
+    serial.step();
+    par.step();
+  }
+  const auto d = difference(serial, par);
+  std::printf("skewed cube, 2 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
+  EXPECT_LT(d[0], 1e-10);
+  EXPECT_LT(d[1], 1e-10);
+}
+
+}  // namespace
+}  // namespace carena::flow
