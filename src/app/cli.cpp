@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "app/mpi_launch.hpp"
 #include "core/command.hpp"
 #include "core/error.hpp"
 #include "core/job.hpp"
@@ -38,6 +39,7 @@ int main_entry(int argc, char** argv) {
   }
   set_log_level(level);
   try {
+    join_mpi_run_if_launched();
     for (const auto& [name, action] : actions) {
       if (app.got_subcommand(name)) return action();
     }

@@ -17,6 +17,9 @@ struct RunContext {
   bool resume = false;           ///< continue from the last checkpoint in `output`
   Summary& summary;              ///< headline results for summary.json
   Timers& timers;                ///< named, timed stages
+  /// This process writes the run's files (rank 0 of an MPI run; always on one process). The
+  /// others run the same job, taking part in its collective steps, and write nothing.
+  bool writer = true;
 };
 
 class Job {

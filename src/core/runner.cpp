@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/job.hpp"
 #include "core/log.hpp"
+#include "core/process.hpp"
 #include "core/schema.hpp"
 #include "core/summary.hpp"
 #include "core/timers.hpp"
@@ -62,24 +63,29 @@ std::filesystem::path run_case(const RunOptions& options) {
   const std::string name = config.name();
   const std::filesystem::path requested =
       options.output.empty() ? std::filesystem::path("results") / name : options.output;
-  const std::filesystem::path output =
-      choose_output_folder(requested, options.resume, options.overwrite);
-  std::filesystem::create_directories(output);
-  add_log_file(output / "carena.log");
-  write_file_atomically(output / "case.effective.toml", config.effective_toml());
+  // Rank 0 chooses the folder and writes the run's files; the other ranks follow its choice.
+  const ProcessGroup& group = process_group();
+  std::filesystem::path output;
+  if (group.writer()) {
+    output = choose_output_folder(requested, options.resume, options.overwrite);
+    std::filesystem::create_directories(output);
+    add_log_file(output / "carena.log");
+    write_file_atomically(output / "case.effective.toml", config.effective_toml());
+  }
+  output = group.share(output.string());
   log().info("case {} ({}), job {}, output {}", name, options.case_file.string(),
              config.section("case").string("job"), output.string());
 
   Summary summary;
   summary.set_case(name, config.hash());
   Timers timers;
-  RunContext ctx{output, options.resume, summary, timers};
+  RunContext ctx{output, options.resume, summary, timers, group.writer()};
   job->run(ctx);
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.set_wall_time(wall);
-  summary.write(output / "summary.json");
+  if (group.writer()) summary.write(output / "summary.json");
   if (!timers.records().empty()) log().info("stage timers:\n{}", timers.report());
   log().info("done in {:.3f} s; results in {}", wall, output.string());
   return output;

@@ -70,14 +70,31 @@ void centreline(const FlowSolver& s, int c, int across, int along, std::vector<d
   for (std::size_t q = 0; q < lay.size(); ++q) {
     if (lay.owned(q)) plane = std::min(plane, key(geo.coord(normal)[q]));
   }
-  std::map<long long, double> a_of, b_of;  // the tensor grid's coordinates
-  std::map<std::pair<long long, long long>, double> f;
+  plane = lay.min(static_cast<long>(plane));
+  // (a, b, f) of every owned point on the plane, from every rank
+  std::vector<double> mine;
   for (std::size_t q = 0; q < lay.size(); ++q) {
     if (!lay.owned(q) || key(geo.coord(normal)[q]) != plane) continue;
-    const double a = geo.coord(across)[q], b = geo.coord(along)[q];
+    mine.insert(mine.end(), {geo.coord(across)[q], geo.coord(along)[q],
+                             s.velocity()[static_cast<std::size_t>(c)][q]});
+  }
+  std::vector<double> all = mine;
+  if (lay.ranks() > 1) {
+    const int n = static_cast<int>(mine.size());
+    std::vector<int> counts(static_cast<std::size_t>(lay.ranks())), at(counts.size(), 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, lay.comm());
+    for (std::size_t r = 1; r < counts.size(); ++r) at[r] = at[r - 1] + counts[r - 1];
+    all.resize(static_cast<std::size_t>(at.back() + counts.back()));
+    MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), at.data(), MPI_DOUBLE,
+                   lay.comm());
+  }
+  std::map<long long, double> a_of, b_of;  // the tensor grid's coordinates
+  std::map<std::pair<long long, long long>, double> f;
+  for (std::size_t k = 0; k + 2 < all.size(); k += 3) {
+    const double a = all[k], b = all[k + 1];
     a_of[key(a)] = a;
     b_of[key(b)] = b;
-    f[{key(a), key(b)}] = s.velocity()[static_cast<std::size_t>(c)][q];
+    f[{key(a), key(b)}] = all[k + 2];
   }
   std::vector<double> a;
   for (const auto& [k, v] : a_of) a.push_back(v);

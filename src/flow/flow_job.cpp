@@ -3,11 +3,13 @@
 // summary.json. Case sections: [flow], [flow.grid], [[flow.boundary]], [flow.momentum_solver],
 // [flow.pressure_solver], [flow.cavity_check], [flow.forces] (wall force histories).
 #include <fmt/format.h>
+#include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -15,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/job.hpp"
 #include "core/log.hpp"
+#include "core/process.hpp"
 #include "core/progress.hpp"
 #include "core/schema.hpp"
 #include "core/summary.hpp"
@@ -31,6 +34,7 @@
 #include "io/csv_writer.hpp"
 #include "io/plot.hpp"
 #include "io/vtk_writer.hpp"
+#include "parallel/decompose.hpp"
 
 namespace carena::flow {
 
@@ -69,30 +73,71 @@ class FlowJob : public Job {
         config.section("flow.grid").fail("split", e.what());
       }
     }
-    solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings);
+    // Under mpirun: the blocks over the ranks (a lone block cut into one part per rank along
+    // its longest direction that is not periodic, unless flow.grid.split cuts it already).
+    const ProcessGroup& group = process_group();
+    Distribution dist;
+    if (group.size > 1) {
+      if (grid_.blocks.size() == 1 && spec_.split == std::array<int, 3>{1, 1, 1}) {
+        const grid::Block& b = grid_.blocks[0];
+        int longest = -1;
+        for (int d = 0; d < 3; ++d) {
+          bool periodic = false;
+          for (const auto& p : b.patches())
+            periodic = periodic || (p.kind == grid::BoundaryKind::Periodic &&
+                                    grid::face_direction(p.face) == d);
+          if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
+        }
+        if (longest < 0)
+          throw Error(
+              "flow: the block is periodic in every direction; flow.grid.split cannot "
+              "cut it for the ranks");
+        std::array<int, 3> parts{1, 1, 1};
+        parts[static_cast<std::size_t>(longest)] = group.size;
+        grid_ = grid::split_block(b, parts);
+      }
+      decomposition_ = parallel::decompose(grid_, group.size);
+      dist = {MPI_COMM_WORLD, decomposition_.rank_of_block};
+    }
+    solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings, dist);
   }
 
   void run(RunContext& ctx) override {
+    writer_ = ctx.writer;
+    if (solver_->layout().ranks() > 1) {
+      log().info("{} blocks over {} ranks:\n{}", grid_.blocks.size(), solver_->layout().ranks(),
+                 decomposition_.report(grid_));
+      ctx.summary.set("ranks", static_cast<double>(solver_->layout().ranks()), "-", "MPI ranks");
+      ctx.summary.set("load_imbalance", decomposition_.imbalance(), "-",
+                      "points of the busiest rank over the mean");
+    }
     const InitialSpec init = spec_.initial;
     solver_->set_initial([init](const Eigen::Vector3d& x, double) { return init.at(x); }, {}, 0.0);
     const fs::path checkpoints = ctx.output / "checkpoints";
     if (ctx.resume) resume(ctx, checkpoints);
     const double t_start = solver_->time();
-    io::CsvWriter history(ctx.output / "residuals.csv",
-                          {{"step", "-"},
-                           {"t", "s"},
-                           {"outer", "-"},
-                           {"momentum residual", "-"},
-                           {"continuity residual", "m^3/s"},
-                           {"momentum iterations", "-"},
-                           {"pressure iterations", "-"},
-                           {"max velocity change", "m/s"},
-                           {"dt", "s"},
-                           {"CFL", "-"}},
-                          ctx.resume);
-    io::VtkWriter vtk(ctx.output, "fields", ctx.resume);
+    // Only the writer (rank 0) writes the run's files; every rank takes part in the collective
+    // steps (gathering fields and loads, checkpoints of its own blocks).
+    std::unique_ptr<io::CsvWriter> history;
+    std::unique_ptr<io::VtkWriter> vtk;
+    if (writer_) {
+      history = std::make_unique<io::CsvWriter>(
+          ctx.output / "residuals.csv",
+          std::vector<io::CsvWriter::Column>{{"step", "-"},
+                                             {"t", "s"},
+                                             {"outer", "-"},
+                                             {"momentum residual", "-"},
+                                             {"continuity residual", "m^3/s"},
+                                             {"momentum iterations", "-"},
+                                             {"pressure iterations", "-"},
+                                             {"max velocity change", "m/s"},
+                                             {"dt", "s"},
+                                             {"CFL", "-"}},
+          ctx.resume);
+      vtk = std::make_unique<io::VtkWriter>(ctx.output, "fields", ctx.resume);
+    }
     std::unique_ptr<io::CsvWriter> forces_csv;
-    if (spec_.forces.enabled) {
+    if (spec_.forces.enabled && writer_) {
       std::vector<io::CsvWriter::Column> cols{{"step", "-"}, {"t", "s"}};
       for (const char* part : {"pressure", "viscous"})
         for (const char* what : {"F", "M"})
@@ -120,17 +165,20 @@ class FlowJob : public Job {
           change = std::max(change, std::abs(solver_->velocity()[c][q] - before[c][q]));
         }
       }
-      history.row({static_cast<double>(r.step), r.time, static_cast<double>(r.outer),
-                   r.momentum_residual, r.continuity_residual,
-                   static_cast<double>(r.momentum_iterations),
-                   static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl});
+      change = solver_->layout().max(change);  // every rank takes the same decisions
+      if (history)
+        history->row({static_cast<double>(r.step), r.time, static_cast<double>(r.outer),
+                      r.momentum_residual, r.continuity_residual,
+                      static_cast<double>(r.momentum_iterations),
+                      static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl});
       progress.update(r.step, r.time,
                       {{"mom", r.momentum_residual},
                        {"div", r.continuity_residual},
                        {"du", change},
                        {"CFL", r.cfl}});
-      if (forces_csv && r.step % spec_.forces.interval == 0) record_forces(*forces_csv, r);
-      if (spec_.output_interval > 0 && r.step % spec_.output_interval == 0) write_fields(vtk);
+      if (spec_.forces.enabled && r.step % spec_.forces.interval == 0)
+        record_forces(forces_csv.get(), r);
+      if (spec_.output_interval > 0 && r.step % spec_.output_interval == 0) write_fields(vtk.get());
       if (spec_.checkpoint_interval > 0 && r.step % spec_.checkpoint_interval == 0)
         write_checkpoint(checkpoints);
       if (spec_.steady_tolerance > 0.0 && change / r.dt < spec_.steady_tolerance) {
@@ -138,7 +186,7 @@ class FlowJob : public Job {
         break;
       }
     }
-    write_fields(vtk);
+    write_fields(vtk.get());
     if (spec_.checkpoint_interval > 0) write_checkpoint(checkpoints);  // the final state
     for (const auto& [name, rec] : solver_->timers().records()) ctx.timers.add(name, rec.seconds);
     ctx.summary.set("steps", static_cast<double>(solver_->steps()), "-", "time steps taken");
@@ -152,14 +200,14 @@ class FlowJob : public Job {
     ctx.summary.set("dt_min", dt_min < 1e300 ? dt_min : last_dt, "s",
                     "smallest time step (the last, shortened one left out)");
     ctx.summary.set("dt_max", dt_max, "s", "largest time step");
-    ctx.summary.set("points", static_cast<double>(solver_->layout().unknowns()), "-",
+    ctx.summary.set("points", static_cast<double>(solver_->layout().global_unknowns()), "-",
                     "grid points solved for (a point shared by blocks counted once)");
-    ctx.summary.set("blocks", static_cast<double>(solver_->layout().blocks()), "-",
+    ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-",
                     "blocks of the grid");
-    if (forces_csv) report_forces(ctx);
+    if (spec_.forces.enabled) report_forces(ctx);
     if (spec_.cavity.enabled) {
-      const auto result = check_cavity(*solver_, spec_.cavity);
-      result.report(ctx.summary, ctx.output);
+      const auto result = check_cavity(*solver_, spec_.cavity);  // collective
+      if (writer_) result.report(ctx.summary, ctx.output);
     }
   }
 
@@ -180,7 +228,10 @@ class FlowJob : public Job {
   }
 
   void write_checkpoint(const fs::path& folder) {
+    // One file per rank with several ranks (its own blocks' points).
     io::Checkpoint ck(solver_->steps(), solver_->time(), state_hash());
+    const Layout& lay = solver_->layout();
+    if (lay.ranks() > 1) ck.set_rank(lay.rank(), lay.ranks());
     solver_->save(ck);
     ck.put("job/force_t", {history_t_.size()}, history_t_);
     std::vector<double> f;
@@ -197,8 +248,17 @@ class FlowJob : public Job {
           fmt::format("--resume: {} has no checkpoints folder ({}); the run that wrote "
                       "it needs [flow.checkpoint] interval > 0",
                       ctx.output.string(), folder.string()));
-    const auto ck = io::read_latest_checkpoint(folder);
-    if (!ck) throw Error(fmt::format("--resume: no usable checkpoint in {}", folder.string()));
+    const Layout& lay = solver_->layout();
+    auto ck = io::read_latest_checkpoint(folder, lay.rank(), lay.ranks());
+    // Several ranks: the smallest of the ranks' newest steps, which each rank then reads (a
+    // rank killed while writing has an older newest checkpoint than the others).
+    const long mine = ck ? static_cast<long>(ck->step()) : -1;
+    const long lowest = lay.min(mine);
+    if (lowest < 0)
+      throw Error(fmt::format("--resume: no usable checkpoint in {}{}", folder.string(),
+                              lay.ranks() > 1 ? " for every rank" : ""));
+    if (ck && ck->step() != lowest)
+      ck = io::read_checkpoint(folder, lowest, lay.rank(), lay.ranks());
     ck->require_config_hash(state_hash());
     solver_->restore(*ck);
     history_t_ = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
@@ -206,8 +266,10 @@ class FlowJob : public Job {
     history_f_.clear();
     for (std::size_t k = 0; k < history_t_.size(); ++k)
       history_f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
-    for (const char* csv : {"residuals.csv", "forces.csv"})
-      cut_history(ctx.output / csv, solver_->steps());
+    if (writer_) {
+      for (const char* csv : {"residuals.csv", "forces.csv"})
+        cut_history(ctx.output / csv, solver_->steps());
+    }
     log().info("resuming at step {} (t = {}) from {}", solver_->steps(), solver_->time(),
                ck->source().string());
   }
@@ -230,14 +292,15 @@ class FlowJob : public Job {
     fs::rename(tmp, file);
   }
 
-  void write_fields(io::VtkWriter& vtk) {
+  /// The fields at every point of each block as the grid has it (periodic planes repeated),
+  /// velocity then pressure, for this rank's blocks (by grid block).
+  std::vector<std::array<std::vector<double>, 4>> block_fields() const {
     const auto& lay = solver_->layout();
-    std::vector<io::VtkBlockFields> fields;
-    grid::Grid placed = grid_;  // on a moving grid, the blocks where they are now
+    std::vector<std::array<std::vector<double>, 4>> out(grid_.blocks.size());
     for (int bi = 0; bi < lay.blocks(); ++bi) {
-      const auto& block = grid_.blocks[static_cast<std::size_t>(bi)];
-      // expand the stored points to the block's (periodic planes repeated)
-      std::array<std::vector<double>, 4> full;
+      const auto gb = static_cast<std::size_t>(lay.grid_block(bi));
+      const auto& block = grid_.blocks[gb];
+      auto& full = out[gb];
       for (auto& f : full) f.assign(block.size(), 0.0);
       for (int k = 0; k < block.nk(); ++k) {
         for (int j = 0; j < block.nj(); ++j) {
@@ -249,18 +312,47 @@ class FlowJob : public Job {
           }
         }
       }
+    }
+    return out;
+  }
+
+  /// Every block's fields to the writer (collective: the other ranks send theirs to rank 0).
+  void write_fields(io::VtkWriter* vtk) {
+    const auto& lay = solver_->layout();
+    auto full = block_fields();
+    if (lay.ranks() > 1) {
+      for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
+        const int owner = decomposition_.rank_of_block[gb];
+        if (owner == 0) continue;
+        const auto n = static_cast<int>(grid_.blocks[gb].size());
+        for (std::size_t f = 0; f < 4; ++f) {
+          if (lay.rank() == owner) {
+            MPI_Send(full[gb][f].data(), n, MPI_DOUBLE, 0, static_cast<int>(gb), lay.comm());
+          } else if (lay.rank() == 0) {
+            full[gb][f].resize(static_cast<std::size_t>(n));
+            MPI_Recv(full[gb][f].data(), n, MPI_DOUBLE, owner, static_cast<int>(gb), lay.comm(),
+                     MPI_STATUS_IGNORE);
+          }
+        }
+      }
+    }
+    if (!vtk) return;
+    grid::Grid placed = grid_;  // on a moving grid, the blocks where they are now
+    std::vector<io::VtkBlockFields> fields;
+    for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
+      const auto& block = grid_.blocks[gb];
       if (spec_.settings.motion.moving()) {
-        grid::Block& pb = placed.blocks[static_cast<std::size_t>(bi)];
+        grid::Block& pb = placed.blocks[gb];
         for (std::size_t b = 0; b < pb.size(); ++b) {
           const Eigen::Vector3d x =
               solver_->moved({block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]});
           for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
         }
       }
-      fields.push_back({io::VtkField::vector("velocity", full[0], full[1], full[2]),
-                        io::VtkField::scalar("pressure", full[3])});
+      fields.push_back({io::VtkField::vector("velocity", full[gb][0], full[gb][1], full[gb][2]),
+                        io::VtkField::scalar("pressure", full[gb][3])});
     }
-    vtk.write(solver_->time(), placed, fields);
+    vtk->write(solver_->time(), placed, fields);
   }
 
   /// Force coefficient scale rho V^2 A / 2 (0 without a reference area).
@@ -269,7 +361,8 @@ class FlowJob : public Job {
     return 0.5 * f.loads.rho * f.reference_velocity * f.reference_velocity * f.reference_area;
   }
 
-  void record_forces(io::CsvWriter& csv, const StepReport& r) {
+  /// Collective (the loads are summed over the ranks); `csv` is null on ranks that write no files.
+  void record_forces(io::CsvWriter* csv, const StepReport& r) {
     const forces::Loads l = wall_loads(*solver_, grid_, spec_.forces.loads);
     std::vector<double> row{static_cast<double>(r.step), r.time};
     for (const Eigen::Vector3d* v :
@@ -278,7 +371,7 @@ class FlowJob : public Job {
     const double q = force_scale();
     const Eigen::Vector3d f = l.force();
     for (int c = 0; c < 3; ++c) row.push_back(q > 0.0 ? f[c] / q : 0.0);
-    csv.row(row);
+    if (csv) csv->row(row);
     history_t_.push_back(r.time);
     history_f_.push_back(f);
     last_loads_ = l;
@@ -333,7 +426,7 @@ class FlowJob : public Job {
     }
     std::vector<io::Panel> panels{panel};
     if (from > 0 && from + 1 < history_t_.size()) panels.push_back(std::move(window));
-    io::plot_png(ctx.output / "forces.png", panels, "carena flow: wall forces");
+    if (writer_) io::plot_png(ctx.output / "forces.png", panels, "carena flow: wall forces");
   }
 
   /// First sample of the averaging window: from [flow.forces] average_from, or the second half
@@ -373,6 +466,8 @@ class FlowJob : public Job {
   }
 
   FlowCaseSpec spec_;
+  parallel::Decomposition decomposition_;
+  bool writer_ = true;
   std::vector<double> history_t_;
   std::vector<Eigen::Vector3d> history_f_;
   forces::Loads last_loads_;

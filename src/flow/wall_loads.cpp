@@ -95,6 +95,11 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
       total += forces::integrate(s, into_fluid > 0 ? 1 : -1, solver.moved(spec.centre));
     }
   }
+  // Over the ranks (collective): each holds its own blocks' walls.
+  for (Eigen::Vector3d* v :
+       {&total.pressure_force, &total.viscous_force, &total.pressure_moment, &total.viscous_moment})
+    for (int c = 0; c < 3; ++c) (*v)[c] = lay.sum((*v)[c]);
+  total.area = lay.sum(total.area);
   return total;
 }
 

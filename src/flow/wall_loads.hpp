@@ -28,7 +28,8 @@ struct WallLoadsSpec {
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
                          const WallLoadsSpec& spec);
 /// Every block of the solver's grid (each block's patches integrate their own cells; sub-blocks
-/// of a split wall share their edge points, so every cell counts once).
+/// of a split wall share their edge points, so every cell counts once). Collective over the
+/// ranks of a distributed solver: every rank gets the total.
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
                          const WallLoadsSpec& spec);
 

@@ -14,3 +14,11 @@ add_test(NAME parallel.flow_on_two_ranks
 set_tests_properties(parallel.flow_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
   FAIL_REGULAR_EXPRESSION "FAILED|Skipped|SKIPPED")
+
+# `carena run` on 1 rank against `mpirun -np 2 carena run` on 4 blocks (the cavity).
+add_test(NAME parallel.cavity_job_on_two_ranks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_ranks_match.sh $<TARGET_FILE:carena>
+    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/cavity_re100.toml
+    ${PROJECT_BINARY_DIR}/test-output/cavity_two_ranks)
+set_tests_properties(parallel.cavity_job_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

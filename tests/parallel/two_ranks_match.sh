@@ -1,0 +1,44 @@
+#!/bin/bash
+# The lid-driven cavity (Re 100, 33 x 33, t = 2) run by `carena run` on one block in one
+# process and on 4 blocks over 2 MPI ranks (issue 3): the centrelines must agree to 1e-8 of the
+# lid velocity. Tight linear-solver tolerances, so that what is compared is the discretization
+# and the parallel exchange, not two solver stopping points.
+# Then the 2-rank run stopped at t = 1 (checkpoints of each rank's blocks) and resumed with
+# --resume to t = 2 must reproduce the uninterrupted 2-rank run to the last digit written.
+# usage: two_ranks_match.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
+set -euo pipefail
+carena=$1 mpiexec=$2 case_file=$3 out=$4
+common=(--overwrite --set flow.t_end=2 --set "flow.grid.points=[33, 33, 2]"
+  --set flow.momentum_solver.rtol=1e-12 --set flow.pressure_solver.rtol=1e-12
+  --set flow.pressure_solver.rtol_intermediate=0)
+"$carena" run "$case_file" -o "$out/one" "${common[@]}" > "$out.one.log" 2>&1
+"$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/two" "${common[@]}" \
+  --set "flow.grid.split=[2, 2, 1]" > "$out.two.log" 2>&1
+"$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/resumed" "${common[@]}" \
+  --set "flow.grid.split=[2, 2, 1]" --set flow.checkpoint.interval=10 --set flow.t_end=1 \
+  > "$out.resumed.log" 2>&1
+"$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/resumed" "${common[@]}" \
+  --set "flow.grid.split=[2, 2, 1]" --set flow.checkpoint.interval=10 --resume \
+  >> "$out.resumed.log" 2>&1
+cmp "$out/two/centrelines.csv" "$out/resumed/centrelines.csv"
+cmp <(tail -n 1 "$out/two/residuals.csv") <(tail -n 1 "$out/resumed/residuals.csv")
+echo "resumed on 2 ranks: the uninterrupted run's centrelines and last residuals"
+python3 - "$out/one" "$out/two" <<'PY'
+import csv, json, sys
+one, two = sys.argv[1], sys.argv[2]
+def centrelines(folder):
+    with open(f"{folder}/centrelines.csv") as f:
+        rows = list(csv.reader(f))[1:]
+    return [[float(v) for v in r] for r in rows]
+def value(folder, key):
+    return json.load(open(f"{folder}/summary.json"))["results"][key]["value"]
+a, b = centrelines(one), centrelines(two)
+assert len(a) == len(b), f"{len(a)} and {len(b)} centreline rows"
+diff = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
+print(f"1 block on 1 rank against 4 blocks on 2 ranks: centreline difference {diff:.3e}")
+assert value(two, "ranks") == 2 and value(two, "blocks") == 4, "not 4 blocks over 2 ranks"
+assert value(one, "steps") == value(two, "steps"), "different step counts"
+assert value(one, "points") == value(two, "points"), "different point counts"
+assert diff <= 1e-8, f"difference {diff:.3e} above 1e-8"
+print("match")
+PY
