@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "flow/petsc_session.hpp"
 #include "parallel/halo.hpp"
@@ -45,6 +47,7 @@ void Layout::add_box(const grid::Block& block, const std::array<int, 3>& lo,
   x.stride = {1, total[0], total[0] * total[1]};
   x.size = total[0] * total[1] * total[2];
   x.offset = size_;
+  for (std::size_t d = 0; d < 3; ++d) x.halo = x.halo || lo[d] > 0 || hi[d] > 0;
   size_ += x.size;
   boxes_.push_back(x);
 }
@@ -156,6 +159,12 @@ Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.co
 }
 
 void Layout::finish() {
+  block_of_.resize(size_);
+  for (std::size_t b = 0; b < boxes_.size(); ++b) {
+    std::fill(block_of_.begin() + static_cast<long>(boxes_[b].offset),
+              block_of_.begin() + static_cast<long>(boxes_[b].offset + boxes_[b].size),
+              static_cast<int>(b));
+  }
   owned_points_.assign(unknowns_, 0);
   for (std::size_t q = 0; q < size_; ++q) {
     if (owned_[q]) owned_points_[static_cast<std::size_t>(unknown_[q] - first_unknown_)] = q;
@@ -192,12 +201,12 @@ long Layout::min(long v) const {
 }
 
 Ijk Layout::ijk(std::size_t index) const {
-  std::size_t b = 0;
-  while (b + 1 < boxes_.size() && boxes_[b + 1].offset <= index) ++b;
+  const auto b = static_cast<std::size_t>(block_of_[index]);
   const Box& x = boxes_[b];
   const std::size_t r = index - x.offset;
   Ijk p;
   p.block = static_cast<int>(b);
+  p.index = index;
   p.v = {static_cast<int>(r % x.stride[1]) - x.lo[0],
          static_cast<int>((r % x.stride[2]) / x.stride[1]) - x.lo[1],
          static_cast<int>(r / x.stride[2]) - x.lo[2]};
@@ -217,7 +226,12 @@ bool Layout::on_boundary(const Ijk& p) const {
 
 int Layout::room(const Ijk& p, int d, int sign) const {
   if (periodic(p.block, d)) return 1 << 20;
-  int r = 0;
+  // Within the block's own points nothing is empty; beyond them, count the stored halo points.
+  const int nd = n(p.block, d);
+  const int own =
+      sign > 0 ? nd - 1 - p[static_cast<std::size_t>(d)] : p[static_cast<std::size_t>(d)];
+  if (own >= 4) return 4;
+  int r = std::max(own, 0);
   while (r < 4 && neighbour(p, d, sign * (r + 1)) >= 0) ++r;
   return r;
 }

@@ -28,8 +28,11 @@ namespace carena::flow {
 
 /// A stored point's block and box coordinates (halo points lie outside [0, n)).
 struct Ijk {
+  static constexpr std::size_t kUnknownIndex = static_cast<std::size_t>(-1);
   std::array<int, 3> v{0, 0, 0};
   int block = 0;
+  /// Its storage index when known (Layout::ijk sets it), so that neighbours are one addition.
+  std::size_t index = kUnknownIndex;
   int& operator[](std::size_t d) { return v[d]; }
   int operator[](std::size_t d) const { return v[d]; }
 };
@@ -97,18 +100,35 @@ class Layout {
   /// block's box or a halo point that lies on no block.
   /// Inline: the solver's stencils call it several times per point and term.
   long neighbour(const Ijk& p, int d, int offset) const {
-    Ijk q = p;
     const Box& x = box(p.block);
     const auto ud = static_cast<std::size_t>(d);
-    q.v[ud] = wrap(x, ud, p.v[ud] + offset);
-    return at(x, q);
+    int v = p.v[ud] + offset;
+    if (v < -x.lo[ud] || v >= x.n[ud] + x.hi[ud]) {  // periodic directions have no halo
+      if (!x.periodic[ud]) return -1;
+      v %= x.n[ud];
+      if (v < 0) v += x.n[ud];
+    }
+    const long s = base(p) + static_cast<long>(v - p.v[ud]) * static_cast<long>(x.stride[ud]);
+    // Only a halo point can be empty; a block without halos has none.
+    if (!x.halo) return s;
+    return unknown_[static_cast<std::size_t>(s)] >= 0 ? s : -1;
   }
   /// A general offset in several directions at once; -1 if outside.
   long offset(const Ijk& p, const std::array<int, 3>& off) const {
-    Ijk q = p;
     const Box& x = box(p.block);
-    for (std::size_t d = 0; d < 3; ++d) q.v[d] = wrap(x, d, p.v[d] + off[d]);
-    return at(x, q);
+    long s = base(p);
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (off[d] == 0) continue;
+      int v = p.v[d] + off[d];
+      if (v < -x.lo[d] || v >= x.n[d] + x.hi[d]) {
+        if (!x.periodic[d]) return -1;
+        v %= x.n[d];
+        if (v < 0) v += x.n[d];
+      }
+      s += static_cast<long>(v - p.v[d]) * static_cast<long>(x.stride[d]);
+    }
+    if (!x.halo) return s;
+    return unknown_[static_cast<std::size_t>(s)] >= 0 ? s : -1;
   }
   /// Whether a block's own point lies on the edge of the domain: on a face of its block with
   /// nothing stored beyond it (an interface face has its halo beyond it).
@@ -156,30 +176,29 @@ class Layout {
     std::array<int, 3> n{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
     std::array<std::size_t, 3> stride{1, 0, 0};
     std::array<bool, 3> periodic{false, false, false};
+    bool halo = false;  ///< some halo planes (so some points may be empty)
     std::array<Eigen::Vector3d, 3> period{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                           Eigen::Vector3d::Zero()};
     std::size_t offset = 0;
     std::size_t size = 0;
   };
   const Box& box(int b) const { return boxes_[static_cast<std::size_t>(b)]; }
+  long base(const Ijk& p) const {
+    return static_cast<long>(
+        p.index != Ijk::kUnknownIndex ? p.index : index(p.block, p.v[0], p.v[1], p.v[2]));
+  }
   /// Coordinate v in direction d, wrapped if periodic; a value outside the box if not stored.
   static int wrap(const Box& x, std::size_t d, int v) {
-    if (!x.periodic[d]) return v;
+    if (!x.periodic[d] || (v >= 0 && v < x.n[d])) return v;
     v %= x.n[d];
     return v < 0 ? v + x.n[d] : v;
-  }
-  long at(const Box& x, const Ijk& q) const {
-    for (std::size_t d = 0; d < 3; ++d) {
-      if (q.v[d] < -x.lo[d] || q.v[d] >= x.n[d] + x.hi[d]) return -1;
-    }
-    const std::size_t s = index(q.block, q.v[0], q.v[1], q.v[2]);
-    return unknown_[s] < 0 ? -1 : static_cast<long>(s);
   }
   void add_box(const grid::Block& block, const std::array<int, 3>& lo,
                const std::array<int, 3>& hi);
   std::vector<Box> boxes_;
   std::size_t size_ = 0;
   std::vector<char> real_, owned_;
+  std::vector<int> block_of_;  ///< the box of every stored point
   std::vector<long> unknown_, source_;
   std::vector<std::size_t> copies_, owned_points_;
   struct Peer {
