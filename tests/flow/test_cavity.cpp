@@ -64,14 +64,22 @@ TEST(FlowCavity, Re100AgainstGhia1982) {
   }
 }
 
-// Issue 3: the cavity on 4 blocks matches the 1-block run to 1e-8 (here on one process; the two
-// runs take the same steps to the same steady state, and differ by what the linear solvers'
-// tolerance leaves, 1e-8 relative). Short form 33 x 33, full form 129 x 129.
+// Issue 3: the cavity on 4 blocks matches the 1-block run to 1e-8 (here on one process; over 2
+// ranks: tests/parallel). The two runs take the same steps to the same steady state; with the
+// shipped solver tolerances (rtol 1e-8, intermediate pressure solves to 1e-3) they differ where
+// the solvers stop, 1.7e-8 on 129 x 129, so the comparison runs the linear solvers to 1e-12:
+// what it checks is that the discretization across the interfaces is the one inside a block.
+// Short form 33 x 33, full form 129 x 129.
 TEST(FlowCavity, Re100OnFourBlocksMatchesOneBlock) {
   const std::string points =
       full() ? "flow.grid.points=[129, 129, 2]" : "flow.grid.points=[33, 33, 2]";
-  const auto one = run_case("cavity_re100.toml", {points});
-  const auto four = run_case("cavity_re100.toml", {points, "flow.grid.split=[2, 2, 1]"});
+  const std::vector<std::string> tight{points, "flow.momentum_solver.rtol=1e-12",
+                                       "flow.pressure_solver.rtol=1e-12",
+                                       "flow.pressure_solver.rtol_intermediate=0"};
+  auto split = tight;
+  split.push_back("flow.grid.split=[2, 2, 1]");
+  const auto one = run_case("cavity_re100.toml", tight);
+  const auto four = run_case("cavity_re100.toml", split);
   ASSERT_EQ(one.u.size(), four.u.size());
   ASSERT_EQ(one.v.size(), four.v.size());
   double d = 0.0;
