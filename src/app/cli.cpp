@@ -45,13 +45,13 @@ int main_entry(int argc, char** argv) {
     }
   } catch (const InputError& e) {
     log().error("{}", e.what());
-    return 2;
+    return end_mpi_run_on_error(2);
   } catch (const NumericalError& e) {
     log().error("numerical failure: {}", e.what());
-    return 3;
+    return end_mpi_run_on_error(3);
   } catch (const std::exception& e) {
     log().error("{}", e.what());
-    return 1;
+    return end_mpi_run_on_error(1);
   }
   return 0;
 }

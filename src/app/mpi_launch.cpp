@@ -38,4 +38,9 @@ int join_mpi_run_if_launched() {
   return g.size;
 }
 
+int end_mpi_run_on_error(int code) {
+  if (process_group().size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  return code;
+}
+
 }  // namespace carena

@@ -202,8 +202,7 @@ class FlowJob : public Job {
     ctx.summary.set("dt_max", dt_max, "s", "largest time step");
     ctx.summary.set("points", static_cast<double>(solver_->layout().global_unknowns()), "-",
                     "grid points solved for (a point shared by blocks counted once)");
-    ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-",
-                    "blocks of the grid");
+    ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);  // collective
@@ -215,10 +214,11 @@ class FlowJob : public Job {
   /// The settings the saved state depends on (a restart may change t_end and output intervals).
   std::string state_hash() const {
     const FlowSettings& f = spec_.settings;
-    const auto& b = grid_.blocks[0];
-    std::string text =
-        fmt::format("grid {} {} {} {} nu {} dt {} cfl {} scheme {} rc {}", b.name(), b.ni(), b.nj(),
-                    b.nk(), f.nu, f.dt, f.cfl, static_cast<int>(f.scheme), f.rhie_chow_dt);
+    std::string text = "grid";
+    for (const auto& b : grid_.blocks)
+      text += fmt::format(" {} {} {} {}", b.name(), b.ni(), b.nj(), b.nk());
+    text += fmt::format(" nu {} dt {} cfl {} scheme {} rc {}", f.nu, f.dt, f.cfl,
+                        static_cast<int>(f.scheme), f.rhie_chow_dt);
     for (const BoundaryCondition& bc : spec_.boundaries)
       text += fmt::format(" {}:{}", bc.patch, grid::to_string(bc.kind));
     for (const Eigen::Vector3d* v :

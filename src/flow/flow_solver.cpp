@@ -266,8 +266,9 @@ double FlowSolver::max_index_speed() {
   update_contravariant();
   double top = 0.0;
   for (std::size_t q = 0; q < geo_.layout().size(); ++q)
-    top =
-        std::max(top, std::abs(contra_[0][q]) + std::abs(contra_[1][q]) + std::abs(contra_[2][q]));
+    if (geo_.layout().owned(q))  // not the halo's outer planes, whose metrics are one-sided
+      top = std::max(top,
+                     std::abs(contra_[0][q]) + std::abs(contra_[1][q]) + std::abs(contra_[2][q]));
   return geo_.layout().max(top);
 }
 

@@ -27,9 +27,12 @@ Grid split_block(const Block& block, const std::array<int, 3>& parts) {
       throw Error(
           fmt::format("block '{}': split into {} parts along {}", block.name(), np, "ijk"[d]));
     if (np > 1) {
-      if ((n - 1) / np < 1) {
-        throw Error(fmt::format("block '{}': {} points along {} cannot be split into {} parts",
-                                block.name(), n, "ijk"[d], np));
+      // At least 3 points a part: a point next to a shared plane then never has a boundary
+      // point of the block across as its neighbour.
+      if ((n - 1) / np < 2) {
+        throw Error(fmt::format(
+            "block '{}': {} points along {} cannot be split into {} parts of at least 3 points",
+            block.name(), n, "ijk"[d], np));
       }
       for (const auto& p : block.patches()) {
         if (p.kind == BoundaryKind::Periodic && face_direction(p.face) == d) {

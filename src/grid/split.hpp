@@ -11,7 +11,7 @@
 
 namespace carena::grid {
 
-/// Throws carena::Error naming the block when a direction has fewer than 2 points per part or a
+/// Throws carena::Error naming the block when a direction has fewer than 3 points per part or a
 /// periodic direction is cut.
 Grid split_block(const Block& block, const std::array<int, 3>& parts);
 

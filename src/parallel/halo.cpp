@@ -137,6 +137,10 @@ long BlockHalos::resolve(int b, const std::array<int, 3>& p_in, int depth) const
         const int below = patch_face[ut][0] - p[ut], above = p[ut] - patch_face[ut][1];
         if (below > 0 || above > 0) straight = false;
         if (below > width_ || above > width_) near = false;
+        // Beyond the patch's edge only where that is also beyond the box's edge (a corner of
+        // the box): a patch that covers part of a face (a C-grid's wake cut beside the foil)
+        // must not lend its partner's points to the halo of the rest of the face.
+        if ((below > 0 || above > 0) && p[ut] >= 0 && p[ut] < box.real[ut]) near = false;
       }
       if (pass == 0 ? !straight : (straight || !near)) continue;
       const auto target = m.to_partner.apply(p);

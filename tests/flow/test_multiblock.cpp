@@ -144,7 +144,7 @@ TEST(MultiBlock, SplitNamesBlocksAndRejectsAPeriodicCut) {
   ASSERT_EQ(g.blocks.size(), 2u);
   EXPECT_EQ(g.blocks[0].ni() + g.blocks[1].ni(), 10);
   EXPECT_THROW(grid::split_block(box, {1, 1, 2}), Error);  // k is periodic (thin)
-  EXPECT_THROW(grid::split_block(box, {9, 1, 1}), Error);  // fewer than 2 points a part
+  EXPECT_THROW(grid::split_block(box, {5, 1, 1}), Error);  // fewer than 3 points a part
 }
 
 }  // namespace

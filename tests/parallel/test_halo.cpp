@@ -196,6 +196,15 @@ TEST(Interfaces, CGridWakeCutWithItself) {
   EXPECT_EQ(h.locate(static_cast<std::size_t>(h.source(below_cut))).second,
             (std::array<int, 3>{ni - 2, 2, 0}));
   EXPECT_TRUE(h.empty(static_cast<std::size_t>(h.index(0, {ni / 2, -1, 0}))));
+  // below the foil right beside the cut's end: nothing either (not the fluid above the foil)
+  const int nw = fp.wake_points - 1;
+  for (int i = nw; i < nw + 3; ++i) {
+    for (int j = -2; j < 0; ++j) {
+      EXPECT_TRUE(h.empty(static_cast<std::size_t>(h.index(0, {i, j, 0}))))
+          << "(" << i << ", " << j << ")";
+      EXPECT_TRUE(h.empty(static_cast<std::size_t>(h.index(0, {ni - 1 - i, j, 0}))));
+    }
+  }
   // The cut's two sides are solved once.
   const std::size_t cut = static_cast<std::size_t>(fp.wake_points - 1) * 2u;
   EXPECT_EQ(h.unknowns(), b.size() - cut);
