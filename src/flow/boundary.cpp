@@ -27,11 +27,6 @@ PressureCondition default_pressure_condition(grid::BoundaryKind kind) {
 }
 
 namespace {
-grid::Grid one_block(const grid::Block& block) {
-  grid::Grid g;
-  g.blocks.push_back(block);
-  return g;
-}
 std::string point_text(const Layout& lay, const Ijk& p) {
   return "block '" + lay.block_name(p.block) + "' point (" + std::to_string(p[0]) + ", " +
          std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";
@@ -41,7 +36,7 @@ std::string point_text(const Layout& lay, const Ijk& p) {
 BoundaryMap::BoundaryMap(
     const grid::Block& block, const Geometry& geometry, std::vector<BoundaryCondition> conditions,
     const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity)
-    : BoundaryMap(one_block(block), geometry, std::move(conditions), grid_velocity) {}
+    : BoundaryMap(grid::single_block_grid(block), geometry, std::move(conditions), grid_velocity) {}
 
 BoundaryMap::BoundaryMap(
     const grid::Grid& grid, const Geometry& geometry, std::vector<BoundaryCondition> conditions,

@@ -17,11 +17,6 @@ Eigen::Matrix3d GridMotion::rotation(double t) const {
 }
 
 namespace {
-grid::Grid one_block(const grid::Block& block) {
-  grid::Grid g;
-  g.blocks.push_back(block);
-  return g;
-}
 std::string names(const grid::Grid& grid) {
   std::string out;
   for (const auto& b : grid.blocks) out += (out.empty() ? "" : ", ") + b.name();
@@ -31,7 +26,7 @@ std::string names(const grid::Grid& grid) {
 
 FlowSolver::FlowSolver(const grid::Block& block, std::vector<BoundaryCondition> conditions,
                        FlowSettings settings)
-    : FlowSolver(one_block(block), std::move(conditions), std::move(settings)) {}
+    : FlowSolver(grid::single_block_grid(block), std::move(conditions), std::move(settings)) {}
 
 FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> conditions,
                        FlowSettings settings, const Distribution& distribution)

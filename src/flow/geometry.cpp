@@ -7,16 +7,8 @@
 
 namespace carena::flow {
 
-namespace {
-grid::Grid one_block(const grid::Block& block) {
-  grid::Grid g;
-  g.blocks.push_back(block);
-  return g;
-}
-}  // namespace
-
 Geometry::Geometry(const grid::Block& block, const Layout& layout)
-    : Geometry(one_block(block), layout) {}
+    : Geometry(grid::single_block_grid(block), layout) {}
 
 Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layout) {
   const std::size_t n = layout_.size();

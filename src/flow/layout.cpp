@@ -52,15 +52,7 @@ void Layout::add_box(const grid::Block& block, const std::array<int, 3>& lo,
   boxes_.push_back(x);
 }
 
-namespace {
-grid::Grid one_block(const grid::Block& block) {
-  grid::Grid g;
-  g.blocks.push_back(block);
-  return g;
-}
-}  // namespace
-
-Layout::Layout(const grid::Block& block) : Layout(one_block(block)) {}
+Layout::Layout(const grid::Block& block) : Layout(grid::single_block_grid(block)) {}
 
 Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.comm) {
   if (comm_ != MPI_COMM_SELF) {  // one process needs no MPI (nor MPI_Init)

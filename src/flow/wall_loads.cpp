@@ -9,9 +9,7 @@ namespace carena::flow {
 
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
                          const WallLoadsSpec& spec) {
-  grid::Grid g;
-  g.blocks.push_back(block);
-  return wall_loads(solver, g, spec);
+  return wall_loads(solver, grid::single_block_grid(block), spec);
 }
 
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,

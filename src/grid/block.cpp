@@ -66,6 +66,12 @@ void Block::set_face(Face face, BoundaryKind kind, std::string name) {
   patches_.push_back(std::move(p));
 }
 
+Grid single_block_grid(const Block& block) {
+  Grid g;
+  g.blocks.push_back(block);
+  return g;
+}
+
 std::size_t Grid::points() const {
   std::size_t n = 0;
   for (const auto& b : blocks) n += b.size();

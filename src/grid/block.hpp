@@ -110,4 +110,7 @@ struct Grid {
   std::size_t points() const;
 };
 
+/// The grid of one block.
+Grid single_block_grid(const Block& block);
+
 }  // namespace carena::grid

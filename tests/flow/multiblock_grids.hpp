@@ -3,10 +3,55 @@
 #pragma once
 
 #include <stdexcept>
+#include <vector>
 
+#include "flow/box_grid.hpp"
+#include "flow/flow_solver.hpp"
 #include "grid/block.hpp"
 
 namespace carena::flow::test {
+
+/// The lid-driven cavity on the unit square, n x n points one cell thick (periodic k): walls
+/// "wall", the lid "lid" (y = 1).
+inline grid::Block cavity_box(int n) {
+  BoxSpec spec;
+  spec.points = {n, n, 2};
+  grid::Block box = make_box(spec);
+  box.set_name("cavity");
+  box.patches().clear();
+  box.set_face(grid::Face::IMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::IMax, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
+  box.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "lid");
+  box.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "pz");
+  box.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "pz");
+  return box;
+}
+
+/// Its walls at rest and the lid moving at 1 m/s along x.
+inline std::vector<BoundaryCondition> cavity_conditions() {
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  BoundaryCondition lid;
+  lid.patch = "lid";
+  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  return {wall, lid};
+}
+
+/// Settings whose linear and outer iterations converge far below what a comparison of two
+/// discretizations asks (1e-9 and less): six outer iterations, solvers to 1e-13.
+inline FlowSettings tight_settings(double nu, double dt) {
+  FlowSettings s;
+  s.nu = nu;
+  s.dt = dt;
+  s.max_outer = 6;
+  s.outer_tolerance = 1e-12;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.momentum.atol = 1e-16;
+  s.pressure.atol = 1e-16;
+  return s;
+}
 
 /// Block b of the grid re-indexed as b'(i', j', k) = b(j', nj - 1 - i', k) (the same points, a
 /// right-handed quarter turn about k); its patches (whole faces only) and its partners'

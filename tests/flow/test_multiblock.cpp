@@ -45,19 +45,6 @@ std::array<double, 2> difference(const FlowSolver& a, const FlowSolver& b) {
   return d;
 }
 
-FlowSettings tight(double nu, double dt) {
-  FlowSettings s;
-  s.nu = nu;
-  s.dt = dt;
-  s.max_outer = 6;
-  s.outer_tolerance = 1e-12;
-  s.momentum.rtol = 1e-13;
-  s.pressure.rtol = 1e-13;
-  s.pressure.atol = 1e-16;
-  s.momentum.atol = 1e-16;
-  return s;
-}
-
 // Unsteady manufactured flow on the skewed, stretched cube (Dirichlet velocity and pressure):
 // the one-block grid, split in two along i, and with the second block turned in index space.
 TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
@@ -69,7 +56,7 @@ TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
   bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
   bc.pressure_condition = PressureCondition::Dirichlet;
   const auto run = [&](const grid::Grid& g) {
-    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, tight(m.nu, 0.02));
+    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
     s->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
                    [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
     s->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
@@ -98,24 +85,10 @@ TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
 // The lid-driven cavity (walls, Neumann pressure, pinned level, a periodic thin direction) on
 // 2 x 2 blocks meeting at the centre: the one-block answer after a few steps.
 TEST(MultiBlock, CavityOnFourBlocksMatchesOneBlock) {
-  BoxSpec spec;
-  spec.points = {17, 17, 2};
-  grid::Block box = make_box(spec);
-  box.set_name("cavity");
-  box.patches().clear();
-  box.set_face(grid::Face::IMin, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::IMax, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "lid");
-  box.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "pz");
-  box.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "pz");
-  BoundaryCondition wall;
-  wall.patch = "wall";
-  BoundaryCondition lid;
-  lid.patch = "lid";
-  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  const grid::Block box = test::cavity_box(17);
   const auto run = [&](const grid::Grid& g) {
-    auto s = std::make_unique<FlowSolver>(g, std::vector{wall, lid}, tight(0.01, 0.05));
+    auto s = std::make_unique<FlowSolver>(g, test::cavity_conditions(),
+                                          test::tight_settings(0.01, 0.05));
     s->set_initial({}, {}, 0.0);
     for (int k = 0; k < 4; ++k) s->step();
     return s;

@@ -61,19 +61,6 @@ std::array<double, 2> difference(const FlowSolver& serial, const FlowSolver& par
   return global;
 }
 
-FlowSettings tight(double nu, double dt) {
-  FlowSettings s;
-  s.nu = nu;
-  s.dt = dt;
-  s.max_outer = 6;
-  s.outer_tolerance = 1e-12;
-  s.momentum.rtol = 1e-13;
-  s.pressure.rtol = 1e-13;
-  s.momentum.atol = 1e-16;
-  s.pressure.atol = 1e-16;
-  return s;
-}
-
 Distribution over_world(const grid::Grid& g) {
   const auto d = parallel::decompose(g, world_size());
   int rank = 0;
@@ -86,27 +73,13 @@ Distribution over_world(const grid::Grid& g) {
 // over the ranks (issue 3: "the same case on 4 blocks over 2 ranks").
 TEST(MpiFlow, CavityOnFourBlocksOverTheRanksMatchesOneProcess) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  BoxSpec spec;
-  spec.points = {25, 25, 2};
-  grid::Block box = make_box(spec);
-  box.set_name("cavity");
-  box.patches().clear();
-  box.set_face(grid::Face::IMin, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::IMax, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
-  box.set_face(grid::Face::JMax, grid::BoundaryKind::Wall, "lid");
-  box.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "pz");
-  box.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "pz");
-  BoundaryCondition wall;
-  wall.patch = "wall";
-  BoundaryCondition lid;
-  lid.patch = "lid";
-  lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
+  const grid::Block box = test::cavity_box(25);
   grid::Grid one;
   one.blocks.push_back(box);
   const grid::Grid four = grid::split_block(box, {2, 2, 1});
-  FlowSolver serial(one, {wall, lid}, tight(0.01, 0.05));
-  FlowSolver par(four, {wall, lid}, tight(0.01, 0.05), over_world(four));
+  FlowSolver serial(one, test::cavity_conditions(), test::tight_settings(0.01, 0.05));
+  FlowSolver par(four, test::cavity_conditions(), test::tight_settings(0.01, 0.05),
+                 over_world(four));
   EXPECT_LT(par.layout().unknowns(), serial.layout().unknowns());
   serial.set_initial({}, {}, 0.0);
   par.set_initial({}, {}, 0.0);
@@ -142,8 +115,8 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
                   [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
     s.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
   };
-  FlowSolver serial(one, {bc}, tight(m.nu, 0.02));
-  FlowSolver par(two, {bc}, tight(m.nu, 0.02), over_world(two));
+  FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
+  FlowSolver par(two, {bc}, test::tight_settings(m.nu, 0.02), over_world(two));
   start(serial);
   start(par);
   for (int k = 0; k < 3; ++k) {
