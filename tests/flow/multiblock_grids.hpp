@@ -2,7 +2,9 @@
 // interfaces join blocks of different orientations.
 #pragma once
 
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "flow/box_grid.hpp"
@@ -10,6 +12,12 @@
 #include "grid/block.hpp"
 
 namespace carena::flow::test {
+
+/// A point's coordinates rounded to 1e-8, to match the points of two grids of one domain.
+using Key = std::tuple<long, long, long>;
+inline Key key(const Eigen::Vector3d& x) {
+  return {std::lround(x.x() * 1e8), std::lround(x.y() * 1e8), std::lround(x.z() * 1e8)};
+}
 
 /// The lid-driven cavity on the unit square, n x n points one cell thick (periodic k): walls
 /// "wall", the lid "lid" (y = 1).

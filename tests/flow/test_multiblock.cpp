@@ -19,10 +19,8 @@
 namespace carena::flow {
 namespace {
 
-using Key = std::tuple<long, long, long>;
-Key key(const Eigen::Vector3d& x) {
-  return {std::lround(x.x() * 1e8), std::lround(x.y() * 1e8), std::lround(x.z() * 1e8)};
-}
+using test::Key;
+using test::key;
 
 /// Largest difference in velocity and pressure between two solutions of the same domain.
 std::array<double, 2> difference(const FlowSolver& a, const FlowSolver& b) {

@@ -30,10 +30,8 @@ int world_size() {
   return n;
 }
 
-using Key = std::tuple<long, long, long>;
-Key key(const Eigen::Vector3d& x) {
-  return {std::lround(x.x() * 1e8), std::lround(x.y() * 1e8), std::lround(x.z() * 1e8)};
-}
+using test::Key;
+using test::key;
 
 /// Largest difference in velocity and pressure over every rank's own points, against the
 /// one-process solution `serial`.
