@@ -121,17 +121,10 @@ void Projection::build_matrix() {
         const auto m = uz(lay.neighbour(ijk, d, s));
         const Face kind = face_kind(m);
         if (kind == Face::Fixed) continue;
-        if (kind == Face::FixedDirichlet) {
-          // The face flux is the average of the nodal fluxes and only q's velocity is
-          // corrected: the flux changes by -a G'_d(q) / 2 (nodal, central), so the row says so.
-          for (int l = 0; l < 3; ++l) {
-            const double w = -static_cast<double>(s) * 0.25 * geo_.g(d, l)[q];
-            matrix_.add(lay.neighbour(ijk, l, 1), w);
-            matrix_.add(lay.neighbour(ijk, l, -1), -w);
-          }
-          continue;
-        }
-        // Interior and open faces: the compact face gradient (an open boundary point's p' is 0).
+        // Interior, open and fixed-Dirichlet faces: the compact face gradient (the boundary
+        // point's p' is 0). On a fixed-Dirichlet face the flux responds by
+        // a (G'_d(m) / 2 - G'_f) (q's correction cancels q's half of the interpolation term): the
+        // row drops the boundary point's one-sided nodal part, which the outer iterations make up.
         const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
         matrix_.add(static_cast<long>(m), -gf);
         matrix_.add(static_cast<long>(q), gf);
@@ -199,6 +192,26 @@ Projection::Differences Projection::central_differences(const std::vector<double
   return out;
 }
 
+double Projection::boundary_gradient(const std::vector<double>& p, const Differences& central,
+                                     std::size_t m, int d) const {
+  const Layout& lay = geo_.layout();
+  const auto ijk = lay.ijk(m);
+  double v = 0.0;
+  for (int l = 0; l < 3; ++l) {
+    double dl = central[uz(l)][m];
+    if (lay.neighbour(ijk, l, 1) < 0 || lay.neighbour(ijk, l, -1) < 0) {
+      // the end of the block in l: second-order one-sided from the inside
+      const int s = lay.neighbour(ijk, l, 1) < 0 ? -1 : 1;
+      const long n1 = lay.neighbour(ijk, l, s), n2 = lay.neighbour(ijk, l, 2 * s);
+      if (n1 < 0) continue;
+      dl = n2 >= 0 ? static_cast<double>(s) * 0.5 * (-3.0 * p[m] + 4.0 * p[uz(n1)] - p[uz(n2)])
+                   : static_cast<double>(s) * (p[uz(n1)] - p[m]);
+    }
+    v += geo_.g(d, l)[m] * dl;
+  }
+  return v;
+}
+
 double Projection::extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const {
   const Layout& lay = geo_.layout();
   const auto& bp = bcs_.points()[uz(bcs_.point_of(m))];
@@ -251,7 +264,13 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
               flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * u[static_cast<std::size_t>(c)][m];
             if (!bcs_.point_at(m).extrapolated) flux += half_face_shift(u, flux_at, m, d, s);
             break;
-          case Face::FixedDirichlet: flux = mean; break;
+          case Face::FixedDirichlet:
+            // Momentum interpolation as inside, m's nodal gradient one-sided across the
+            // boundary: without it the first continuity cell lacks the O(a h^2) interpolation
+            // term on one face, an O(a h) truncation error there.
+            flux = mean + a * (0.5 * (g[q] + boundary_gradient(p, central, m, d)) -
+                               face_gradient(p, central, q, m, d, s));
+            break;
           case Face::Open:
             flux = mean + a * (0.5 * (g[q] + extrapolated_gradient(p, m, d)) -
                                face_gradient(p, central, q, m, d, s));

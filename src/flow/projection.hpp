@@ -56,9 +56,9 @@ class Projection {
   /// How the face between an interior point and its neighbour m carries flux: Interior (momentum
   /// interpolation), Fixed (m's velocity through the face metrics plus, where m imposes it, the
   /// half_face_shift; untouched by the correction: imposed velocity or Neumann pressure),
-  /// FixedDirichlet (imposed velocity, imposed pressure: the mean of the two
-  /// nodal fluxes) or Open (extrapolated velocity, imposed pressure: momentum interpolation with
-  /// m's gradient extrapolated as its velocity is).
+  /// FixedDirichlet (imposed velocity, imposed pressure: momentum interpolation with m's
+  /// one-sided nodal gradient) or Open (extrapolated velocity, imposed pressure: momentum
+  /// interpolation with m's gradient extrapolated as its velocity is).
   enum class Face { Interior, Fixed, FixedDirichlet, Open };
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).
@@ -70,6 +70,10 @@ class Projection {
   /// parts from the central differences).
   double face_gradient(const std::vector<double>& p, const Differences& central, std::size_t q,
                        std::size_t m, int d, int s) const;
+  /// g^{dl} dp/dxi^l at boundary point m: central along the boundary, second-order one-sided
+  /// where the block ends.
+  double boundary_gradient(const std::vector<double>& p, const Differences& central, std::size_t m,
+                           int d) const;
   /// b^d(m) . (w1 grad p(n1) + w2 grad p(n2)) at an open boundary point m.
   double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();

@@ -111,8 +111,9 @@ Errors errors(const Solution& m, const FlowSolver& s, std::size_t components = 3
 
 /// Observed orders between successive grids (n - 1 intervals each); on the finest pair, asserts
 /// issue 3's 1.9 for velocity (L2 and Linf) and 1.8 for the pressure L2, and reports the pressure
-/// Linf order (not yet asserted: 1.75 to 1.78 measured, below the 1.8 asked for; the largest
-/// pressure errors sit next to Dirichlet-pressure or wall boundaries, docs/numerics.md).
+/// Linf order (not yet asserted: 1.77 measured on the short form, 1.82 on 25 -> 33, below the 1.8
+/// asked for; the largest pressure errors sit next to Dirichlet-pressure or wall boundaries,
+/// docs/numerics.md).
 void expect_space_order(const std::vector<int>& sizes, const std::vector<Errors>& e) {
   for (std::size_t g = 1; g < e.size(); ++g) {
     const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
