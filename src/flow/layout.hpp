@@ -65,6 +65,13 @@ class Layout {
   /// Number of a block's own stored planes in each direction (halo planes not counted).
   int n(int b, int d) const { return box(b).n[static_cast<std::size_t>(d)]; }
   bool periodic(int b, int d) const { return box(b).periodic[static_cast<std::size_t>(d)]; }
+  /// A periodic direction with one stored plane (a one-cell-thick 2D grid): every difference
+  /// across it is zero, so the stencils skip it (the terms would cancel to round-off).
+  bool flat(int b, int d) const {
+    const Box& x = box(b);
+    const auto ud = static_cast<std::size_t>(d);
+    return x.periodic[ud] && x.n[ud] == 1;
+  }
   /// Translation from plane 0 to plane n in a periodic direction (zero for rotations about the
   /// block, e.g. an O-grid's seam).
   const Eigen::Vector3d& period(int b, int d) const {

@@ -75,6 +75,7 @@ void MomentumAssembler::interior_row(const MomentumInputs& in, int c, const Comp
   if (s.source) rhs += (*s.source)[n];
   const auto& pr = *s.pressure;
   for (int j = 0; j < 3; ++j) {
+    if (lay.flat(p.block, j)) continue;  // every difference across it is zero
     // pressure gradient, central
     const auto up = uz(lay.neighbour(p, j, 1)), dn = uz(lay.neighbour(p, j, -1));
     rhs -= jinv * geo_.b(j, c)[n] * 0.5 * (pr[up] - pr[dn]);
@@ -101,7 +102,7 @@ void MomentumAssembler::interior_row(const MomentumInputs& in, int c, const Comp
     a.add(static_cast<long>(n), jinv * (fp + fm));
     // viscous, cross terms d/dxi^j (nu g^{jl} d/dxi^l), central at the neighbours
     for (int l = 0; l < 3; ++l) {
-      if (l == j) continue;
+      if (l == j || lay.flat(p.block, l)) continue;
       const auto& gjl = geo_.g(j, l);
       for (int sj = -1; sj <= 1; sj += 2) {
         const auto m = uz(lay.neighbour(p, j, sj));

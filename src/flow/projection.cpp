@@ -117,6 +117,7 @@ void Projection::build_matrix() {
       continue;
     }
     for (int d = 0; d < 3; ++d) {
+      if (lay.flat(ijk.block, d)) continue;  // its two faces cancel
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
         const Face kind = face_kind(m);
@@ -130,7 +131,7 @@ void Projection::build_matrix() {
         matrix_.add(static_cast<long>(q), gf);
         const auto mijk = lay.ijk(m);
         for (int l = 0; l < 3; ++l) {
-          if (l == d) continue;
+          if (l == d || lay.flat(ijk.block, l)) continue;
           const double w =
               -static_cast<double>(s) * 0.25 * 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
           matrix_.add(lay.neighbour(ijk, l, 1), w);
@@ -158,6 +159,7 @@ Eigen::Vector3d Projection::nodal_gradient(const std::vector<double>& p, std::si
   const Layout& lay = geo_.layout();
   const auto ijk = lay.ijk(r);
   for (int l = 0; l < 3; ++l) {
+    if (lay.flat(ijk.block, l)) continue;
     const double dl = 0.5 * (p[uz(lay.neighbour(ijk, l, 1))] - p[uz(lay.neighbour(ijk, l, -1))]);
     for (int c = 0; c < 3; ++c) v[c] += geo_.b(l, c)[r] * dl;
   }
@@ -185,6 +187,7 @@ Projection::Differences Projection::central_differences(const std::vector<double
     o.assign(n, 0.0);
     for (std::size_t q = 0; q < n; ++q) {
       const auto ijk = lay.ijk(q);
+      if (lay.flat(ijk.block, l)) continue;  // zero
       const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
       if (up >= 0 && dn >= 0) o[q] = 0.5 * (p[uz(up)] - p[uz(dn)]);
     }
@@ -247,6 +250,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
     const auto ijk = lay.ijk(q);
     for (int d = 0; d < 3; ++d) {
+      if (lay.flat(ijk.block, d)) continue;  // its two faces carry the same flux
       const auto& f = flux_at[uz(d)];
       const auto& g = grad_at[uz(d)];
       for (int s = -1; s <= 1; s += 2) {
