@@ -128,6 +128,16 @@ const bool declared = [] {
                  .above(0.0))
         .add(KeySpec::integer("max_iterations", 200, "iterations at most").range(1, 100000));
     if (p) {
+      section
+          .add(KeySpec::string("amg_coarsening", "HMIS",
+                               "BoomerAMG coarsening (\"\": hypre's default); HMIS with ext+i "
+                               "took 5 instead of 6 iterations on the cylinder")
+                   .choices({"", "CLJP", "Ruge-Stueben", "modifiedRuge-Stueben", "Falgout", "PMIS",
+                             "HMIS"}))
+          .add(KeySpec::string("amg_interpolation", "ext+i",
+                               "BoomerAMG interpolation (\"\": hypre's default)")
+                   .choices({"", "classical", "direct", "multipass", "multipass-wts", "ext+i",
+                             "ext+i-cc", "standard", "standard-wts", "FF", "FF1"}));
       section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",
                                 "relative tolerance of the outer iterations before the last (their "
                                 "correction is superseded; 0: rtol for every one)")
@@ -180,6 +190,10 @@ LinearSolverSettings solver_settings(const Section& s) {
   out.hypre = s.string("hypre");
   out.rtol = s.real("rtol");
   if (s.schema().find("rtol_intermediate")) out.rtol_intermediate = s.real("rtol_intermediate");
+  if (s.schema().find("amg_coarsening")) {
+    out.amg_coarsening = s.string("amg_coarsening");
+    out.amg_interpolation = s.string("amg_interpolation");
+  }
   out.max_iterations = s.integer32("max_iterations");
   return out;
 }

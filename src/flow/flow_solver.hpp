@@ -63,8 +63,9 @@ struct FlowSettings {
   /// Fixed for a run, so that the converged spatial operator does not change with the step.
   double rhie_chow_dt = 0.0;
   GridMotion motion;
-  LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200};
-  LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8, 1e-14, 200};
+  LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
+  LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8,   1e-14,
+                                200,     0.0,     "HMIS",      "ext+i"};
 };
 
 struct StepReport {

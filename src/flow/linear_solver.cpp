@@ -2,6 +2,10 @@
 
 #include <petscksp.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "core/error.hpp"
 #include "flow/petsc_session.hpp"
 
@@ -91,7 +95,29 @@ void LinearSolver::set_matrix(const SparseRows& m) {
       petsc_check(KSPSetNormType(s.ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
     }
     petsc_check(KSPSetOptionsPrefix(s.ksp, (name_ + "_").c_str()), "KSPSetOptionsPrefix");
+    // The case file's BoomerAMG choices enter through the options database (PETSc has no
+    // setter for them), for this solver only: set unless the user gave them, read, removed.
+    std::vector<std::string> set_here;
+    if (settings_.pc == "hypre" && settings_.hypre == "boomeramg") {
+      const std::pair<const char*, const std::string*> amg[] = {
+          {"pc_hypre_boomeramg_coarsen_type", &settings_.amg_coarsening},
+          {"pc_hypre_boomeramg_interp_type", &settings_.amg_interpolation}};
+      for (const auto& [key, value] : amg) {
+        if (value->empty()) continue;
+        const std::string option = "-" + name_ + "_" + key;
+        PetscBool given = PETSC_FALSE;
+        petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &given),
+                    "PetscOptionsHasName");
+        if (given) continue;
+        petsc_check(PetscOptionsSetValue(nullptr, option.c_str(), value->c_str()),
+                    "PetscOptionsSetValue");
+        set_here.push_back(option);
+      }
+    }
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
+    for (const auto& option : set_here) {
+      petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
+    }
     PetscReal held = 0.0;
     petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, nullptr), "KSPGetTolerances");
     s.rtol = static_cast<double>(held);

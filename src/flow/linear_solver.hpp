@@ -22,6 +22,10 @@ struct LinearSolverSettings {
   /// Relative tolerance of the solves that a later one supersedes (the pressure correction of
   /// an outer iteration that is not the last of its step); 0: rtol for every solve.
   double rtol_intermediate = 0.0;
+  /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: hypre's
+  /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence.
+  std::string amg_coarsening;
+  std::string amg_interpolation;
 };
 
 struct LinearSolveResult {
