@@ -29,8 +29,12 @@ const bool declared = [] {
             .add(KeySpec::integer("max_outer", 10, "non-linear iterations per step at most")
                      .range(1, 1000))
             .add(KeySpec::real("outer_tolerance", 1e-3, "-",
-                               "momentum residual drop that ends the outer iterations")
+                               "momentum residual drop that ends the outer iterations (relative "
+                               "to the residual of the last step's fields)")
                      .above(0.0))
+            .add(KeySpec::boolean("extrapolate", true,
+                                  "start the outer iterations from the linear extrapolation of "
+                                  "the last two time levels (velocity and pressure)"))
             .add(KeySpec::real("rhie_chow_dt", 0.0, "s",
                                "time scale of the momentum-interpolation coefficient "
                                "a = rhie_chow_dt / 1.5, fixed for the run (0: dt, the largest "
@@ -226,6 +230,7 @@ FlowCaseSpec read_flow_config(Case& config) {
                              : ConvectionScheme::SecondOrderUpwind;
   spec.settings.max_outer = f.integer32("max_outer");
   spec.settings.outer_tolerance = f.real("outer_tolerance");
+  spec.settings.extrapolate = f.boolean("extrapolate");
   spec.settings.velocity_limit = f.real("velocity_limit");
   spec.settings.rhie_chow_dt = f.real("rhie_chow_dt");
   spec.t_end = f.real("t_end");

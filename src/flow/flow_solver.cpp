@@ -50,6 +50,7 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     momentum_solvers_[c]->set_layout(geo_.layout());
   }
   p_.assign(n, 0.0);
+  p_old_.assign(n, 0.0);
   nu_.assign(n, settings_.nu);
   if (settings_.motion.moving())
     for (auto& v : xdot_) v.assign(n, 0.0);
@@ -111,6 +112,8 @@ void FlowSolver::save(io::Checkpoint& ck) const {
     ck.put("flow/u_previous_" + axis, {n}, u_old_[c]);
   }
   ck.put("flow/p", {n}, p_);
+  ck.put("flow/p_previous", {n}, p_old_);
+  ck.put("flow/converged", {1}, std::vector<std::int64_t>{last_converged_ ? 1 : 0});
   ck.put("flow/scalars", {4}, std::vector<double>{time_, last_dt_, rc_dt_, inputs_.outflow_shift});
   ck.put("flow/step", {1}, std::vector<std::int64_t>{step_});
 }
@@ -123,6 +126,9 @@ void FlowSolver::restore(const io::Checkpoint& ck) {
     u_old_[c] = ck.reals("flow/u_previous_" + axis, {n});
   }
   p_ = ck.reals("flow/p", {n});
+  // checkpoints before 2026-12-14 have no previous pressure: the first step then starts from p
+  p_old_ = ck.contains("flow/p_previous") ? ck.reals("flow/p_previous", {n}) : p_;
+  last_converged_ = ck.contains("flow/converged") && ck.integers("flow/converged", {1})[0] != 0;
   const auto& sc = ck.reals("flow/scalars", {4});
   time_ = sc[0];
   last_dt_ = sc[1];
@@ -154,7 +160,7 @@ void FlowSolver::update_contravariant() {
 
 void FlowSolver::solve_momentum() {
   std::vector<double> rhs, ax;
-  double residual = 0.0, scale = 0.0;
+  double residual = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
   for (int c = 0; c < 3; ++c) {
     const auto uc = static_cast<std::size_t>(c);
@@ -165,6 +171,11 @@ void FlowSolver::solve_momentum() {
     for (std::size_t q = 0; q < rhs.size(); ++q) {
       residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
       scale += rhs[q] * rhs[q];
+    }
+    if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
+      // the reference: the residual of the last step's velocity
+      rows_.multiply(u_old_[uc], ax);
+      for (std::size_t q = 0; q < rhs.size(); ++q) reference += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
     }
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
     if (!same_matrix) solver.set_matrix(rows_);
@@ -180,7 +191,8 @@ void FlowSolver::solve_momentum() {
         "residual is not finite",
         step_ + 1, inputs_.time, report_.outer + 1, block_name_));
   }
-  if (report_.outer == 0) first_residual_ = residual;
+  reference = std::sqrt(geo_.layout().sum(reference));
+  if (report_.outer == 0) first_residual_ = std::max(residual, reference);
   // Relative to the first outer iteration; a residual below what the momentum solver's own
   // tolerance leaves of the right-hand side (a converged steady state) counts as converged.
   const double floor = std::max(1e-12, settings_.momentum.rtol) * scale;
@@ -309,6 +321,23 @@ StepReport FlowSolver::step(double dt_limit) {
     u_old_[c] = u_[c];
     total_source_[c] = source_[c];
   }
+  // The outer iterations start from the linear extrapolation of the last two time levels
+  // (velocity and pressure); the convergence reference stays the residual of the last step's
+  // fields (solve_momentum), so a better start means fewer iterations to the same level.
+  if (settings_.extrapolate && !first) {
+    const double w = dt / last_dt_;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t q = 0; q < n; ++q) u_[c][q] += w * (u_old_[c][q] - u_old2_[c][q]);
+    }
+    for (std::size_t q = 0; q < n; ++q) {
+      const double now = p_[q];
+      if (last_converged_) p_[q] += w * (now - p_old_[q]);
+      p_old_[q] = now;
+    }
+    projection_->apply_pressure_boundaries(p_, inputs_.time);
+  } else {
+    p_old_ = p_;
+  }
   if (source_function_) {
     for (std::size_t q = 0; q < n; ++q) {
       const Eigen::Vector3d s = source_function_(geo_.point(q), inputs_.time);
@@ -327,6 +356,7 @@ StepReport FlowSolver::step(double dt_limit) {
     if (k > 0 && report_.momentum_residual < settings_.outer_tolerance) break;
   }
   report_.outer += 1;
+  last_converged_ = report_.momentum_residual < settings_.outer_tolerance;
   time_ = inputs_.time;
   last_dt_ = dt;
   ++step_;

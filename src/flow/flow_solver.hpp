@@ -59,6 +59,10 @@ struct FlowSettings {
   /// A speed above this (or a NaN/Inf anywhere) means the run has diverged: it stops with the
   /// step, block, point and value.
   double velocity_limit = 1e4;
+  /// Start each step's outer iterations from the linear extrapolation of the last two time
+  /// levels instead of the last one: the velocity always, the pressure after a step that
+  /// converged. The outer tolerance stays relative to the residual of the last step's fields.
+  bool extrapolate = true;
   /// Time scale of the Rhie-Chow coefficient a_rc = dt_rc / 1.5 (0: dt, the largest step).
   /// Fixed for a run, so that the converged spatial operator does not change with the step.
   double rhie_chow_dt = 0.0;
@@ -142,6 +146,11 @@ class FlowSolver {
   std::unique_ptr<Projection> projection_;
   std::array<std::unique_ptr<LinearSolver>, 3> momentum_solvers_;
   std::array<std::vector<double>, 3> u_, u_old_, u_old2_, source_, total_source_, contra_;
+  std::vector<double> p_old_;  ///< pressure at the last time level but one (extrapolation)
+  /// Whether the last step's outer iterations met the tolerance: only then is its pressure
+  /// change extrapolated (an unconverged one is partly iteration error, which extrapolation
+  /// amplified step after step in a run whose Rhie-Chow time scale was 4 dt).
+  bool last_converged_ = false;
   std::array<std::vector<double>, 3> xdot_;  ///< grid velocity per point (empty: static grid)
   std::vector<double> p_, nu_;
   VectorFunction source_function_;
