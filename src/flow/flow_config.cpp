@@ -133,13 +133,14 @@ const bool declared = [] {
         .add(KeySpec::integer("max_iterations", 200, "iterations at most").range(1, 100000));
     if (p) {
       section
-          .add(KeySpec::string("amg_coarsening", "HMIS",
-                               "BoomerAMG coarsening (\"\": hypre's default); HMIS with ext+i "
-                               "took 5 instead of 6 iterations on the cylinder")
+          .add(KeySpec::string("amg_coarsening", "",
+                               "BoomerAMG coarsening (\"\": hypre's default, Falgout); HMIS "
+                               "with ext+i suits 2D grids (cylinder: 5 instead of 6 iterations) "
+                               "but not 3D ones (cubic cavity: 9 to 13 instead of 5)")
                    .choices({"", "CLJP", "Ruge-Stueben", "modifiedRuge-Stueben", "Falgout", "PMIS",
                              "HMIS"}))
-          .add(KeySpec::string("amg_interpolation", "ext+i",
-                               "BoomerAMG interpolation (\"\": hypre's default)")
+          .add(KeySpec::string("amg_interpolation", "",
+                               "BoomerAMG interpolation (\"\": hypre's default, classical)")
                    .choices({"", "classical", "direct", "multipass", "multipass-wts", "ext+i",
                              "ext+i-cc", "standard", "standard-wts", "FF", "FF1"}));
       section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",

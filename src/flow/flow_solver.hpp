@@ -68,8 +68,7 @@ struct FlowSettings {
   double rhie_chow_dt = 0.0;
   GridMotion motion;
   LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
-  LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8,   1e-14,
-                                200,     0.0,     "HMIS",      "ext+i"};
+  LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
 };
 
 struct StepReport {
