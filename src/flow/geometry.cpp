@@ -80,6 +80,18 @@ Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layou
       }
     }
   }
+  // An orthogonal grid (a box, an O-grid) has no cross metric but round-off: made exactly zero,
+  // so that the assemblies leave those entries out of their matrix patterns.
+  for (int j = 0; j < 3; ++j) {
+    for (int l = 0; l < 3; ++l) {
+      if (l == j) continue;
+      auto& gjl = g_[idx(j)][idx(l)];
+      for (std::size_t q = 0; q < n; ++q) {
+        const double scale = std::sqrt(g_[idx(j)][idx(j)][q] * g_[idx(l)][idx(l)][q]);
+        if (std::abs(gjl[q]) <= 1e-12 * scale) gjl[q] = 0.0;
+      }
+    }
+  }
 }
 
 void Geometry::place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,

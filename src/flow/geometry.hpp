@@ -27,7 +27,8 @@ class Geometry {
   const std::vector<double>& jacobian() const { return jac_; }
   /// b[j][i] = J d xi^j / d x_i.
   const std::vector<double>& b(int j, int i) const { return b_[idx(j)][idx(i)]; }
-  /// g[j][l] = b^j_k b^l_k / J (the contravariant metric tensor times J).
+  /// g[j][l] = b^j_k b^l_k / J (the contravariant metric tensor times J); a cross term
+  /// (j != l) below 1e-12 sqrt(g[j][j] g[l][l]) is exactly zero (orthogonal grids).
   const std::vector<double>& g(int j, int l) const { return g_[idx(j)][idx(l)]; }
   /// Position of a stored point.
   Eigen::Vector3d point(std::size_t n) const { return {x_[0][n], x_[1][n], x_[2][n]}; }

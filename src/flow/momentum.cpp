@@ -104,13 +104,12 @@ void MomentumAssembler::interior_row(const MomentumInputs& in, int c, const Comp
     for (int l = 0; l < 3; ++l) {
       if (l == j || lay.flat(p.block, l)) continue;
       const auto& gjl = geo_.g(j, l);
-      const auto& gll = geo_.g(l, l);
       for (int sj = -1; sj <= 1; sj += 2) {
         const auto m = uz(lay.neighbour(p, j, sj));
-        // Where the grid is orthogonal (|g^jl| at round-off against sqrt(g^jj g^ll)) the cross
-        // term is left out of the pattern: the metrics never change (a moving grid moves
-        // rigidly), so every assembly leaves out the same entries.
-        if (std::abs(gjl[m]) <= 1e-12 * std::sqrt(gjj[m] * gll[m])) continue;
+        // Where the grid is orthogonal (g^jl exactly zero, Geometry) the cross term is left
+        // out of the pattern: the metrics never change (a moving grid moves rigidly), so every
+        // assembly leaves out the same entries.
+        if (gjl[m] == 0.0) continue;
         const double w = -jinv * 0.25 * static_cast<double>(sj) * nu[m] * gjl[m];
         std::array<int, 3> o{0, 0, 0};
         o[static_cast<std::size_t>(j)] = sj;

@@ -134,9 +134,9 @@ void Projection::build_matrix() {
           if (l == d || lay.flat(ijk.block, l)) continue;
           const double w =
               -static_cast<double>(s) * 0.25 * 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
-          // Orthogonal grids (boxes, O-grids) have no cross terms but round-off ones: left
-          // out, they would only fill the AMG hierarchy with entries that do nothing.
-          if (std::abs(w) <= 1e-12 * gf) continue;
+          // Orthogonal grids (g^dl exactly zero, Geometry): left out, these entries would only
+          // fill the AMG hierarchy with zeros.
+          if (w == 0.0) continue;
           matrix_.add(lay.neighbour(ijk, l, 1), w);
           matrix_.add(lay.neighbour(ijk, l, -1), -w);
           matrix_.add(lay.neighbour(mijk, l, 1), w);
