@@ -404,5 +404,74 @@ TEST(FlowMms, SpaceOrderOnTriplyPeriodicBox) {
   EXPECT_GE(std::log(e[1].p_inf / e[2].p_inf) / r, 1.8);
 }
 
+/// The periodic ABC flow with the i faces (x = 0 and 1) turned into boundaries of the kind
+/// `kind`, the velocity imposed there from the exact solution, and the pressure either imposed
+/// too or left to the condition's zero normal gradient (exact here: dp/dx = 0 at x = 0, 1).
+std::vector<Errors> periodic_with_x_boundaries(const std::vector<int>& sizes, bool dirichlet_p) {
+  const PeriodicManufactured m;
+  std::vector<Errors> e;
+  for (int n : sizes) {
+    grid::Block block("box", n, n, n);
+    const double h = 1.0 / (n - 1);
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) block.set_point(i, j, k, Eigen::Vector3d(i, j, k) * h);
+      }
+    }
+    block.set_face(grid::Face::IMin, grid::BoundaryKind::Inflow, "x");
+    block.set_face(grid::Face::IMax, grid::BoundaryKind::Inflow, "x");
+    for (int f = 2; f < 6; ++f) {
+      block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
+    }
+    BoundaryCondition bc;
+    bc.patch = "x";
+    bc.kind = grid::BoundaryKind::Inflow;
+    bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+    bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+    if (dirichlet_p) bc.pressure_condition = PressureCondition::Dirichlet;
+    FlowSettings s;
+    s.nu = m.nu;
+    s.dt = 0.05 * 8.0 / (n - 1);  // proportional to h
+    s.max_outer = 40;
+    s.outer_tolerance = 1e-6;
+    s.momentum.rtol = 1e-12;
+    s.pressure.rtol = 1e-12;
+    FlowSolver solver(grid::single_block_grid(block), {bc}, s);
+    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    while (solver.time() < 0.2 * (1.0 - 1e-12)) solver.step(0.2 - solver.time());
+    e.push_back(errors(m, solver, 3, !dirichlet_p));
+    std::printf("x boundaries (pressure %s), n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",
+                dirichlet_p ? "imposed" : "dp/dn = 0", n, e.back().u_l2, e.back().u_inf,
+                e.back().p_l2, e.back().p_inf);
+  }
+  return e;
+}
+
+// Velocity-inflow boundaries (imposed velocity, zero normal pressure gradient: the inflow's and,
+// with the velocity zero, the wall's condition) on the periodic ABC flow. Measured 2026-12-17 on
+// 17 -> 25 -> 33: pressure L2 1.98, 1.98, Linf 1.96, 2.00; velocity L2 3.08, 3.13. Imposing the
+// pressure as well on those faces (both imposed, as the skewed-grid test does everywhere) gave
+// pressure L2 1.97, 1.97 but Linf 1.71, 1.76, the largest errors at the first interior points
+// (docs/numerics.md): that over-determined face, not the interior or the inflow's condition,
+// holds the pressure Linf order of the skewed-grid test below 1.8.
+TEST(FlowMms, SpaceOrderWithInflowBoundaries) {
+  const std::vector<int> sizes =
+      full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
+  const std::vector<Errors> e = periodic_with_x_boundaries(sizes, false);
+  expect_space_order(sizes, e);
+  const double r = std::log(static_cast<double>(sizes[2] - 1) / (sizes[1] - 1));
+  EXPECT_GE(std::log(e[1].p_inf / e[2].p_inf) / r, 1.8);  // the pressure Linf order too
+}
+
+// The same with the pressure imposed on the x faces as well: velocity and pressure L2 orders
+// asserted as everywhere, the pressure Linf order reported (1.71, 1.76 on 17 -> 25 -> 33).
+TEST(FlowMms, SpaceOrderWithImposedVelocityAndPressureFaces) {
+  const std::vector<int> sizes =
+      full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
+  expect_space_order(sizes, periodic_with_x_boundaries(sizes, true));
+}
+
 }  // namespace
 }  // namespace carena::flow
