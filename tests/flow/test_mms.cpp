@@ -4,7 +4,9 @@
 // proportional to h (BDF2), to a fixed end time, so the error falls as h^2 when both space and
 // time are second order. Time: on one grid, successive halvings of dt, the observed order from
 // differences of the solutions (the spatial error cancels). Required (issue 3): >= 1.9 for
-// velocity in L2 and Linf, >= 1.8 for pressure, >= 1.9 in time.
+// velocity in L2 and Linf, >= 1.8 for pressure, >= 1.9 in time. Below them, a periodic ABC flow
+// (abc_errors) without boundaries and with inflow or imposed-pressure faces, which locates the
+// pressure's remaining Linf deficit.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -361,15 +363,17 @@ struct PeriodicManufactured {
   }
 };
 
-// Measured 2026-12-17 on 17 -> 25 -> 33 (dt proportional to h, the default Rhie-Chow time scale
-// dt): velocity L2 3.11, 3.14 (a uniform periodic grid), pressure L2 1.99, 1.99, Linf 1.95,
-// 1.96. The same scheme with boundaries gives the pressure 1.77 to 1.8 (the tests above): the
-// pressure's deficit comes from the boundary rows (docs/numerics.md).
-TEST(FlowMms, SpaceOrderOnTriplyPeriodicBox) {
+/// The x = 0 and x = 1 faces of the ABC-flow cube: periodic like the others, or boundaries with
+/// the exact velocity imposed and the pressure either left to the inflow's zero normal gradient
+/// (exact here: dp/dx = 0 at x = 0, 1) or imposed too.
+enum class XFaces { Periodic, Inflow, InflowImposedPressure };
+
+/// Errors of the ABC flow at t = 0.2 on n^3 uniform points for each n, dt proportional to h and
+/// the default Rhie-Chow time scale (dt).
+std::vector<Errors> abc_errors(const std::vector<int>& sizes, XFaces x_faces) {
   const PeriodicManufactured m;
-  const std::vector<int> sizes =
-      full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
-  const double t_end = 0.2;
+  const bool periodic = x_faces == XFaces::Periodic;
+  const bool imposed_p = x_faces == XFaces::InflowImposedPressure;
   std::vector<Errors> e;
   for (int n : sizes) {
     grid::Block block("box", n, n, n);
@@ -380,55 +384,22 @@ TEST(FlowMms, SpaceOrderOnTriplyPeriodicBox) {
       }
     }
     for (int f = 0; f < 6; ++f) {
-      block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
-    }
-    FlowSettings s;
-    s.nu = m.nu;
-    s.dt = 0.05 * 8.0 / (n - 1);  // proportional to h
-    s.max_outer = 40;
-    s.outer_tolerance = 1e-6;
-    s.momentum.rtol = 1e-12;
-    s.pressure.rtol = 1e-12;
-    FlowSolver solver(grid::single_block_grid(block), {}, s);
-    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
-    while (solver.time() < t_end * (1.0 - 1e-12)) solver.step(t_end - solver.time());
-    e.push_back(errors(m, solver, 3, true));  // no boundary fixes the pressure level
-    std::printf("periodic, n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, e.back().u_l2,
-                e.back().u_inf, e.back().p_l2, e.back().p_inf);
-  }
-  expect_space_order(sizes, e);
-  // No boundary rows here: the pressure Linf order is asserted too.
-  const double r = std::log(static_cast<double>(sizes[2] - 1) / (sizes[1] - 1));
-  EXPECT_GE(std::log(e[1].p_inf / e[2].p_inf) / r, 1.8);
-}
-
-/// The periodic ABC flow with the i faces (x = 0 and 1) turned into boundaries of the kind
-/// `kind`, the velocity imposed there from the exact solution, and the pressure either imposed
-/// too or left to the condition's zero normal gradient (exact here: dp/dx = 0 at x = 0, 1).
-std::vector<Errors> periodic_with_x_boundaries(const std::vector<int>& sizes, bool dirichlet_p) {
-  const PeriodicManufactured m;
-  std::vector<Errors> e;
-  for (int n : sizes) {
-    grid::Block block("box", n, n, n);
-    const double h = 1.0 / (n - 1);
-    for (int k = 0; k < n; ++k) {
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) block.set_point(i, j, k, Eigen::Vector3d(i, j, k) * h);
+      if (f < 2 && !periodic) {
+        block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Inflow, "x");
+      } else {
+        block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
       }
     }
-    block.set_face(grid::Face::IMin, grid::BoundaryKind::Inflow, "x");
-    block.set_face(grid::Face::IMax, grid::BoundaryKind::Inflow, "x");
-    for (int f = 2; f < 6; ++f) {
-      block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
+    std::vector<BoundaryCondition> bcs;
+    if (!periodic) {
+      BoundaryCondition bc;
+      bc.patch = "x";
+      bc.kind = grid::BoundaryKind::Inflow;
+      bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+      bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+      if (imposed_p) bc.pressure_condition = PressureCondition::Dirichlet;
+      bcs.push_back(bc);
     }
-    BoundaryCondition bc;
-    bc.patch = "x";
-    bc.kind = grid::BoundaryKind::Inflow;
-    bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-    bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-    if (dirichlet_p) bc.pressure_condition = PressureCondition::Dirichlet;
     FlowSettings s;
     s.nu = m.nu;
     s.dt = 0.05 * 8.0 / (n - 1);  // proportional to h
@@ -436,17 +407,38 @@ std::vector<Errors> periodic_with_x_boundaries(const std::vector<int>& sizes, bo
     s.outer_tolerance = 1e-6;
     s.momentum.rtol = 1e-12;
     s.pressure.rtol = 1e-12;
-    FlowSolver solver(grid::single_block_grid(block), {bc}, s);
+    FlowSolver solver(grid::single_block_grid(block), bcs, s);
     solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
                        [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
     solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
     while (solver.time() < 0.2 * (1.0 - 1e-12)) solver.step(0.2 - solver.time());
-    e.push_back(errors(m, solver, 3, !dirichlet_p));
-    std::printf("x boundaries (pressure %s), n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",
-                dirichlet_p ? "imposed" : "dp/dn = 0", n, e.back().u_l2, e.back().u_inf,
-                e.back().p_l2, e.back().p_inf);
+    e.push_back(errors(m, solver, 3, !imposed_p));  // pressure level free unless imposed
+    std::printf("ABC flow, x faces %s, n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",
+                periodic    ? "periodic"
+                : imposed_p ? "u and p imposed"
+                            : "inflow",
+                n, e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
   return e;
+}
+
+/// The finest pair's pressure Linf order.
+double pressure_linf_order(const std::vector<int>& sizes, const std::vector<Errors>& e) {
+  const std::size_t g = e.size() - 1;
+  const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
+  return std::log(e[g - 1].p_inf / e[g].p_inf) / r;
+}
+
+// Measured 2026-12-17 on 17 -> 25 -> 33: velocity L2 3.11, 3.14 (a uniform periodic grid),
+// pressure L2 1.99, 1.99, Linf 1.95, 1.96. The same scheme with boundaries gives the pressure
+// 1.77 to 1.8 (the tests above): the pressure's deficit comes from the boundary rows
+// (docs/numerics.md).
+TEST(FlowMms, SpaceOrderOnTriplyPeriodicBox) {
+  const std::vector<int> sizes =
+      full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
+  const std::vector<Errors> e = abc_errors(sizes, XFaces::Periodic);
+  expect_space_order(sizes, e);
+  EXPECT_GE(pressure_linf_order(sizes, e), 1.8);  // no boundary rows: Linf asserted too
 }
 
 // Velocity-inflow boundaries (imposed velocity, zero normal pressure gradient: the inflow's and,
@@ -459,10 +451,9 @@ std::vector<Errors> periodic_with_x_boundaries(const std::vector<int>& sizes, bo
 TEST(FlowMms, SpaceOrderWithInflowBoundaries) {
   const std::vector<int> sizes =
       full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
-  const std::vector<Errors> e = periodic_with_x_boundaries(sizes, false);
+  const std::vector<Errors> e = abc_errors(sizes, XFaces::Inflow);
   expect_space_order(sizes, e);
-  const double r = std::log(static_cast<double>(sizes[2] - 1) / (sizes[1] - 1));
-  EXPECT_GE(std::log(e[1].p_inf / e[2].p_inf) / r, 1.8);  // the pressure Linf order too
+  EXPECT_GE(pressure_linf_order(sizes, e), 1.8);
 }
 
 // The same with the pressure imposed on the x faces as well: velocity and pressure L2 orders
@@ -470,7 +461,7 @@ TEST(FlowMms, SpaceOrderWithInflowBoundaries) {
 TEST(FlowMms, SpaceOrderWithImposedVelocityAndPressureFaces) {
   const std::vector<int> sizes =
       full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
-  expect_space_order(sizes, periodic_with_x_boundaries(sizes, true));
+  expect_space_order(sizes, abc_errors(sizes, XFaces::InflowImposedPressure));
 }
 
 }  // namespace
