@@ -41,6 +41,19 @@ grid::Grid skewed_grid(int n, bool two_blocks) {
   return g;
 }
 
+/// The settings every manufactured-solution run shares: outer iterations and linear solves
+/// converged far below the discretization error, so that only the scheme's error is measured.
+FlowSettings mms_settings(double nu, double dt) {
+  FlowSettings s;
+  s.nu = nu;
+  s.dt = dt;
+  s.max_outer = 40;
+  s.outer_tolerance = 1e-6;
+  s.momentum.rtol = 1e-12;
+  s.pressure.rtol = 1e-12;
+  return s;
+}
+
 std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double t_end,
                                 double rhie_chow_dt = 0.0, double cfl = 0.0,
                                 bool two_blocks = false) {
@@ -50,15 +63,9 @@ std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double 
   bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
   bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
   bc.pressure_condition = PressureCondition::Dirichlet;
-  FlowSettings s;
-  s.nu = m.nu;
-  s.dt = dt;
+  FlowSettings s = mms_settings(m.nu, dt);
   s.rhie_chow_dt = rhie_chow_dt;
   s.cfl = cfl;
-  s.max_outer = 40;
-  s.outer_tolerance = 1e-6;
-  s.momentum.rtol = 1e-12;
-  s.pressure.rtol = 1e-12;
   auto solver = std::make_unique<FlowSolver>(skewed_grid(n, two_blocks), std::vector{bc}, s);
   solver->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
@@ -303,13 +310,7 @@ TEST(FlowMms, WallBoundedWithMovingLidSpaceOrder) {
       bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
       bcs.push_back(bc);
     }
-    FlowSettings s;
-    s.nu = m.nu;
-    s.dt = 0.1 * 16.0 / (n - 1);  // proportional to h
-    s.max_outer = 40;
-    s.outer_tolerance = 1e-6;
-    s.momentum.rtol = 1e-12;
-    s.pressure.rtol = 1e-12;
+    const FlowSettings s = mms_settings(m.nu, 0.1 * 16.0 / (n - 1));  // dt proportional to h
     BoxSpec box;
     box.points = {n, n, 2};
     box.upper = {1.0, 1.0, 0.01};
@@ -400,13 +401,7 @@ std::vector<Errors> abc_errors(const std::vector<int>& sizes, XFaces x_faces) {
       if (imposed_p) bc.pressure_condition = PressureCondition::Dirichlet;
       bcs.push_back(bc);
     }
-    FlowSettings s;
-    s.nu = m.nu;
-    s.dt = 0.05 * 8.0 / (n - 1);  // proportional to h
-    s.max_outer = 40;
-    s.outer_tolerance = 1e-6;
-    s.momentum.rtol = 1e-12;
-    s.pressure.rtol = 1e-12;
+    const FlowSettings s = mms_settings(m.nu, 0.05 * 8.0 / (n - 1));  // dt proportional to h
     FlowSolver solver(grid::single_block_grid(block), bcs, s);
     solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
                        [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
