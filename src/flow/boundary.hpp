@@ -8,7 +8,9 @@
 //   farfield  u = U_inf where U_inf.n_out < 0, du/dn = 0 elsewhere;  p = p_inf where U_inf
 //             leaves, dp/dn = 0 where it enters (freestream)
 // Any condition may instead impose the pressure (pressure = "dirichlet"). Values may depend on
-// position and time (manufactured solutions, moving walls).
+// position and time (manufactured solutions, moving walls). A Neumann pressure holds the
+// derivative along the true normal, n . grad p (zero, or pressure_gradient where given), also
+// where the grid meets the boundary obliquely (Projection::apply_pressure_boundaries).
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +26,9 @@ namespace carena::flow {
 
 using VectorFunction = std::function<Eigen::Vector3d(const Eigen::Vector3d& x, double t)>;
 using ScalarFunction = std::function<double(const Eigen::Vector3d& x, double t)>;
+/// A value that depends on the boundary's outward unit normal n too.
+using NormalFunction =
+    std::function<double(const Eigen::Vector3d& x, const Eigen::Vector3d& n, double t)>;
 
 /// Freestream: the far-field value where U_inf leaves the domain (extrapolated velocity), zero
 /// normal gradient where it enters (imposed velocity), so that no point over-determines the
@@ -35,6 +40,9 @@ struct BoundaryCondition {
   grid::BoundaryKind kind = grid::BoundaryKind::Wall;
   VectorFunction velocity;  ///< wall/inflow/far-field velocity (zero when empty)
   ScalarFunction pressure;  ///< Dirichlet pressure value (zero when empty)
+  /// Neumann pressure: the outward normal derivative n . grad p (zero when empty), given the
+  /// point, the outward unit normal there and the time.
+  NormalFunction pressure_gradient;
   PressureCondition pressure_condition = PressureCondition::Neumann;
   bool convective = false;        ///< outflow: convective condition instead of d2u/dn2 = 0
   double convective_speed = 1.0;  ///< outflow: Uc

@@ -25,6 +25,7 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
   // On several ranks: the first interior point of the lowest rank that has one.
   const Layout& lay = geo_.layout();
   if (!(lay.max(bcs_.pressure_fixed() ? 1.0 : 0.0) > 0.0)) {
+    neumann_only_ = true;
     for (std::size_t q = 0; q < lay.size(); ++q) {
       if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
       pinned_ = static_cast<long>(q);
@@ -198,23 +199,23 @@ Projection::Differences Projection::central_differences(const std::vector<double
   return out;
 }
 
-double Projection::boundary_gradient(const std::vector<double>& p, const Differences& central,
-                                     std::size_t m, int d) const {
+double Projection::difference(const std::vector<double>& p, std::size_t m, int l) const {
   const Layout& lay = geo_.layout();
   const auto ijk = lay.ijk(m);
+  if (lay.flat(ijk.block, l)) return 0.0;
+  const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
+  if (up >= 0 && dn >= 0) return 0.5 * (p[uz(up)] - p[uz(dn)]);
+  // the end of the block in l: second-order one-sided from the inside
+  const int s = up < 0 ? -1 : 1;
+  const long n1 = lay.neighbour(ijk, l, s), n2 = lay.neighbour(ijk, l, 2 * s);
+  if (n1 < 0) return 0.0;
+  return n2 >= 0 ? static_cast<double>(s) * 0.5 * (-3.0 * p[m] + 4.0 * p[uz(n1)] - p[uz(n2)])
+                 : static_cast<double>(s) * (p[uz(n1)] - p[m]);
+}
+
+double Projection::boundary_gradient(const std::vector<double>& p, std::size_t m, int d) const {
   double v = 0.0;
-  for (int l = 0; l < 3; ++l) {
-    double dl = central[uz(l)][m];
-    if (lay.neighbour(ijk, l, 1) < 0 || lay.neighbour(ijk, l, -1) < 0) {
-      // the end of the block in l: second-order one-sided from the inside
-      const int s = lay.neighbour(ijk, l, 1) < 0 ? -1 : 1;
-      const long n1 = lay.neighbour(ijk, l, s), n2 = lay.neighbour(ijk, l, 2 * s);
-      if (n1 < 0) continue;
-      dl = n2 >= 0 ? static_cast<double>(s) * 0.5 * (-3.0 * p[m] + 4.0 * p[uz(n1)] - p[uz(n2)])
-                   : static_cast<double>(s) * (p[uz(n1)] - p[m]);
-    }
-    v += geo_.g(d, l)[m] * dl;
-  }
+  for (int l = 0; l < 3; ++l) v += geo_.g(d, l)[m] * difference(p, m, l);
   return v;
 }
 
@@ -275,7 +276,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             // Momentum interpolation as inside, m's nodal gradient one-sided across the
             // boundary: without it the first continuity cell lacks the O(a h^2) interpolation
             // term on one face, an O(a h) truncation error there.
-            flux = mean + a * (0.5 * (g[q] + boundary_gradient(p, central, m, d)) -
+            flux = mean + a * (0.5 * (g[q] + boundary_gradient(p, m, d)) -
                                face_gradient(p, central, q, m, d, s));
             break;
           case Face::Open:
@@ -300,6 +301,24 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
   const std::size_t n = lay.size();
   auto rhs = div.empty() ? divergence(u, p, a) : std::move(div);
   for (auto& r : rhs) r = -r / a;
+  if (neumann_only_) {
+    // Compatibility: the interior equations sum to the net boundary flux, which imposed
+    // velocities balance only to their discretization error (a manufactured inflow on every
+    // face; a closed cavity balances exactly). Held at the pinned point, that imbalance would
+    // become one cell's O(1) divergence; spread over the volume (weights J), each cell takes
+    // its share, and the pinned point's equation follows from the others.
+    double net = 0.0, volume = 0.0;
+    for (std::size_t q = 0; q < n; ++q) {
+      if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+      net += rhs[q];
+      volume += geo_.jacobian()[q];
+    }
+    net = lay.sum(net);
+    volume = lay.sum(volume);
+    for (std::size_t q = 0; q < n; ++q) {
+      if (lay.owned(q) && !bcs_.is_boundary(q)) rhs[q] -= net / volume * geo_.jacobian()[q];
+    }
+  }
   if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);
   const auto result = solver_.solve(rhs, dp_, intermediate);
@@ -337,9 +356,24 @@ void Projection::apply_pressure_boundaries(std::vector<double>& p, double time) 
         continue;
       }
       const auto ijk = lay.ijk(bp.node);
-      const auto n1 = uz(lay.neighbour(ijk, bp.direction, bp.inward));
-      const long n2 = lay.neighbour(ijk, bp.direction, 2 * bp.inward);
-      p[bp.node] = n2 >= 0 ? (4.0 * p[n1] - p[uz(n2)]) / 3.0 : p[n1];
+      const int d = bp.direction, s = bp.inward;
+      const auto n1 = uz(lay.neighbour(ijk, d, s));
+      const long n2 = lay.neighbour(ijk, d, 2 * s);
+      // r = g^{dd} D_d p: the normal derivative's share less the tangential derivatives'
+      double r = 0.0;
+      if (bc.pressure_gradient) {
+        const Eigen::Vector3d bd(geo_.b(d, 0)[bp.node], geo_.b(d, 1)[bp.node],
+                                 geo_.b(d, 2)[bp.node]);
+        const double norm = bd.norm();
+        const Eigen::Vector3d n_out = -static_cast<double>(s) / norm * bd;
+        r = -static_cast<double>(s) * norm * bc.pressure_gradient(geo_.point(bp.node), n_out, time);
+      }
+      for (int l = 0; l < 3; ++l) {
+        if (l == d || geo_.g(d, l)[bp.node] == 0.0) continue;  // orthogonal: no tangential share
+        r -= geo_.g(d, l)[bp.node] * difference(p, bp.node, l);
+      }
+      const double shift = static_cast<double>(s) * r / geo_.g(d, d)[bp.node];
+      p[bp.node] = n2 >= 0 ? (4.0 * p[n1] - p[uz(n2)] - 2.0 * shift) / 3.0 : p[n1] - shift;
     }
   }
   lay.exchange(p);

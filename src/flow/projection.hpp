@@ -47,7 +47,10 @@ class Projection {
   LinearSolveResult project(std::array<std::vector<double>, 3>& u, std::vector<double>& p, double a,
                             double time, double g0_over_dt, std::vector<double> div = {},
                             bool intermediate = false);
-  /// Sets boundary pressures from their conditions (Dirichlet value or zero normal gradient).
+  /// Sets boundary pressures from their conditions: the Dirichlet value, or the value that gives
+  /// the Neumann condition's normal derivative, sum_l g^{dl} D_l p = -s |b^d| dp/dn with D_d
+  /// second-order one-sided inward and the tangential D_l along the boundary (central, one-sided
+  /// where the block ends); on a grid orthogonal at the boundary only D_d remains.
   void apply_pressure_boundaries(std::vector<double>& p, double time) const;
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
@@ -70,10 +73,12 @@ class Projection {
   /// parts from the central differences).
   double face_gradient(const std::vector<double>& p, const Differences& central, std::size_t q,
                        std::size_t m, int d, int s) const;
+  /// D_l p at point m: central, second-order one-sided where the block ends in l (zero in a flat
+  /// direction, or with a single point in l).
+  double difference(const std::vector<double>& p, std::size_t m, int l) const;
   /// g^{dl} dp/dxi^l at boundary point m: central along the boundary, second-order one-sided
   /// where the block ends.
-  double boundary_gradient(const std::vector<double>& p, const Differences& central, std::size_t m,
-                           int d) const;
+  double boundary_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   /// b^d(m) . (w1 grad p(n1) + w2 grad p(n2)) at an open boundary point m.
   double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();
@@ -89,6 +94,7 @@ class Projection {
   LinearSolver solver_;
   std::vector<double> dp_;
   long pinned_ = -1;
+  bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
 };
 

@@ -38,15 +38,19 @@ double Manufactured::pressure(const Eigen::Vector3d& x, double t) const {
          std::sin(k * x[2] + 0.1);
 }
 
+Eigen::Vector3d Manufactured::pressure_gradient(const Eigen::Vector3d& x, double t) const {
+  const double X = k * x[0] + 0.3, Y = k * x[1] + 0.2, Z = k * x[2] + 0.1;
+  return 0.5 * k * f(t) *
+         Eigen::Vector3d(std::cos(X) * std::cos(Y) * std::sin(Z),
+                         -std::sin(X) * std::sin(Y) * std::sin(Z),
+                         std::sin(X) * std::cos(Y) * std::cos(Z));
+}
+
 Eigen::Vector3d Manufactured::source(const Eigen::Vector3d& x, double t) const {
   Eigen::Vector3d v;
   Eigen::Matrix3d g;
   phi(*this, x, v, g);
-  const double X = k * x[0] + 0.3, Y = k * x[1] + 0.2, Z = k * x[2] + 0.1;
-  const Eigen::Vector3d gp = 0.5 * k * f(t) *
-                             Eigen::Vector3d(std::cos(X) * std::cos(Y) * std::sin(Z),
-                                             -std::sin(X) * std::sin(Y) * std::sin(Z),
-                                             std::sin(X) * std::cos(Y) * std::cos(Z));
+  const Eigen::Vector3d gp = pressure_gradient(x, t);
   // lap phi = -3 k^2 phi
   return fdot(t) * v + f(t) * f(t) * (g * v) + nu * 3.0 * k * k * f(t) * v + gp;
 }

@@ -19,6 +19,7 @@ struct Manufactured {
 
   Eigen::Vector3d velocity(const Eigen::Vector3d& x, double t) const;
   double pressure(const Eigen::Vector3d& x, double t) const;
+  Eigen::Vector3d pressure_gradient(const Eigen::Vector3d& x, double t) const;
   /// S = du/dt + (u.grad)u - nu lap u + grad p.
   Eigen::Vector3d source(const Eigen::Vector3d& x, double t) const;
 };

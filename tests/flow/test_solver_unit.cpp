@@ -6,6 +6,8 @@
 #include "core/error.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/projection.hpp"
+#include "mms_solution.hpp"
 
 namespace carena::flow {
 namespace {
@@ -104,6 +106,99 @@ TEST(FlowSolver, DivergenceNamesStepBlockAndPoint) {
       EXPECT_NE(m.find(", 4, 0)"), std::string::npos) << m;
     }
   }
+}
+
+// The Neumann pressure condition on the skewed, stretched cube, where no grid line meets the
+// boundary at a right angle: with the exact pressure inside, the boundary values that
+// apply_pressure_boundaries() gives for the exact n . grad p differ from the exact pressure by
+// the one-sided difference's truncation error, O(h^3) (third order; the largest error is where
+// the tangential differences turn one-sided at the edges). Before the tangential terms were
+// there (the condition was dp/dxi = 0 along the grid line) the error was O(h), first order.
+TEST(FlowSolver, NeumannPressureIsThirdOrderAtObliqueBoundaries) {
+  const test::Manufactured m;
+  const double t = 0.3;
+  std::vector<double> err;
+  const std::vector<int> sizes{9, 17, 33};
+  for (int n : sizes) {
+    const grid::Block block = test::skewed_cube(n);
+    const Layout lay(block);
+    const Geometry geo(block, lay);
+    BoundaryCondition bc;
+    bc.patch = "mms";
+    bc.kind = grid::BoundaryKind::Inflow;
+    bc.pressure_gradient = [&m](const Eigen::Vector3d& x, const Eigen::Vector3d& normal,
+                                double time) { return normal.dot(m.pressure_gradient(x, time)); };
+    const BoundaryMap bcs(block, geo, {bc});
+    Projection proj(geo, bcs, LinearSolverSettings{});
+    std::vector<double> p(lay.size());
+    for (std::size_t q = 0; q < lay.size(); ++q) {
+      p[q] = bcs.is_boundary(q) ? 0.0 : m.pressure(geo.point(q), t);
+    }
+    // the tangential differences couple neighbouring boundary values: repeated passes converge
+    for (int pass = 0; pass < 20; ++pass) proj.apply_pressure_boundaries(p, t);
+    double e = 0.0;
+    for (const auto& bp : bcs.points()) {
+      e = std::max(e, std::abs(p[bp.node] - m.pressure(geo.point(bp.node), t)));
+    }
+    err.push_back(e);
+  }
+  for (std::size_t g = 1; g < err.size(); ++g) {
+    const double order = std::log2(err[g - 1] / err[g]);
+    std::printf("n %d -> %d: boundary pressure error %.3e -> %.3e, order %.2f\n", sizes[g - 1],
+                sizes[g], err[g - 1], err[g], order);
+    EXPECT_GE(order, 2.8);
+  }
+}
+
+// A closed domain whose boundaries all impose the velocity (no pressure level fixed): the
+// continuity equations are compatible only if the imposed boundary fluxes balance, and a
+// manufactured velocity on the skewed cube balances only to its discretization error. The
+// projection spreads that imbalance over the volume (each cell's share weighted by J), so no
+// cell is left with it: after one projection each continuity residual is its share, to the
+// linear solver's tolerance. Held at the pinned point instead, one cell took all of it and the
+// velocity error grew under refinement (the Neumann-faces study of test_mms.cpp measured
+// velocity Linf orders -0.3 and -0.2 on 13 -> 17 -> 21).
+TEST(FlowSolver, ClosedDomainImbalanceIsSpreadOverTheVolume) {
+  const test::Manufactured m;
+  const double t = 0.3, a = 0.01;
+  const grid::Block block = test::skewed_cube(11);
+  const Layout lay(block);
+  const Geometry geo(block, lay);
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  const BoundaryMap bcs(block, geo, {bc});
+  LinearSolverSettings ls;
+  ls.rtol = 1e-13;
+  Projection proj(geo, bcs, ls);
+  std::array<std::vector<double>, 3> u;
+  for (auto& c : u) c.resize(lay.size());
+  std::vector<double> p(lay.size(), 0.0);
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    const Eigen::Vector3d v = m.velocity(geo.point(q), t);
+    for (std::size_t c = 0; c < 3; ++c) u[c][q] = v[static_cast<int>(c)];
+  }
+  const auto before = proj.divergence(u, p, a);
+  double net = 0.0, volume = 0.0, largest = 0.0;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (bcs.is_boundary(q)) continue;
+    net += before[q];
+    volume += geo.jacobian()[q];
+    largest = std::max(largest, std::abs(before[q]));
+  }
+  ASSERT_GT(std::abs(net), 1e-5 * largest);  // a real imbalance (measured 1e-4 of the largest)
+  for (int it = 0; it < 10; ++it) proj.project(u, p, a, t, 1.5 / a);
+  const auto after = proj.divergence(u, p, a);
+  double dev = 0.0;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (bcs.is_boundary(q)) continue;
+    dev = std::max(dev, std::abs(after[q] - net / volume * geo.jacobian()[q]));
+  }
+  std::printf(
+      "net imbalance %.3e (largest residual before %.3e), largest departure from the "
+      "shares after %.3e\n",
+      net, largest, dev);
+  EXPECT_LT(dev, 1e-3 * std::abs(net));
 }
 
 }  // namespace
