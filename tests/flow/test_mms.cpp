@@ -30,6 +30,12 @@ struct Errors {
   double u_l2 = 0.0, u_inf = 0.0, p_l2 = 0.0, p_inf = 0.0;
 };
 
+/// The boundary conditions of the skewed-grid study. Imposed: the exact velocity and pressure on
+/// every face (over-determined: no real boundary imposes both). Neumann: the exact velocity and
+/// the exact normal pressure derivative n . grad p on every face (the inflow's and the wall's
+/// kind of condition; the pressure level is free).
+enum class Faces { Imposed, Neumann };
+
 /// The skewed cube of n^3 points: one block, or (two_blocks) split in two along i with the
 /// second block turned a quarter in index space, so that the interface joins different
 /// orientations.
@@ -56,13 +62,20 @@ FlowSettings mms_settings(double nu, double dt) {
 
 std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double t_end,
                                 double rhie_chow_dt = 0.0, double cfl = 0.0,
-                                bool two_blocks = false) {
+                                bool two_blocks = false, Faces faces = Faces::Imposed) {
   BoundaryCondition bc;
   bc.patch = "mms";
   bc.kind = grid::BoundaryKind::Inflow;
   bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
   bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  if (faces == Faces::Imposed) {
+    bc.pressure_condition = PressureCondition::Dirichlet;
+  } else {
+    bc.pressure_condition = PressureCondition::Neumann;
+    bc.pressure_gradient = [m](const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double t) {
+      return normal.dot(m.pressure_gradient(x, t));
+    };
+  }
   FlowSettings s = mms_settings(m.nu, dt);
   s.rhie_chow_dt = rhie_chow_dt;
   s.cfl = cfl;
@@ -142,6 +155,13 @@ void expect_space_order(const std::vector<int>& sizes, const std::vector<Errors>
   }
 }
 
+/// The finest pair's pressure Linf order.
+double pressure_linf_order(const std::vector<int>& sizes, const std::vector<Errors>& e) {
+  const std::size_t g = e.size() - 1;
+  const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
+  return std::log(e[g - 1].p_inf / e[g].p_inf) / r;
+}
+
 /// Max velocity difference between each run and the one before it (same grid).
 std::vector<double> successive_differences(const std::vector<std::unique_ptr<FlowSolver>>& s) {
   std::vector<double> diff;
@@ -161,20 +181,30 @@ bool full() {
   return v && std::strcmp(v, "1") == 0;
 }
 
-TEST(FlowMms, SpaceOrderOnSkewedStretchedGrid) {
+/// Errors of the skewed-grid study at t = 0.2 for each n, dt proportional to h; the pressure
+/// level is free where no face imposes it.
+std::vector<Errors> skewed_errors(const std::vector<int>& sizes, bool two_blocks, Faces faces) {
   const Manufactured m;
-  // Short form (CI): 9^3, 13^3, 17^3 points; full form: 9^3, 17^3, 33^3.
-  const std::vector<int> sizes =
-      full() ? std::vector<int>{9, 17, 33} : std::vector<int>{13, 17, 21};
-  const double t_end = 0.2;
   std::vector<Errors> e;
   for (int n : sizes) {
-    const double dt = 0.05 * 8.0 / (n - 1);  // dt proportional to h
-    e.push_back(errors(m, *run(m, n, dt, t_end)));
-    std::printf("n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, dt,
+    const double dt = 0.05 * 8.0 / (n - 1);
+    e.push_back(
+        errors(m, *run(m, n, dt, 0.2, 0.0, 0.0, two_blocks, faces), 3, faces == Faces::Neumann));
+    std::printf("%s, faces %s, n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",
+                two_blocks ? "2 blocks" : "1 block",
+                faces == Faces::Imposed ? "u and p imposed" : "u and dp/dn imposed", n, dt,
                 e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
-  expect_space_order(sizes, e);
+  return e;
+}
+
+std::vector<int> skewed_sizes() {
+  // Short form (CI): 13^3, 17^3, 21^3 points; full form: 9^3, 17^3, 33^3.
+  return full() ? std::vector<int>{9, 17, 33} : std::vector<int>{13, 17, 21};
+}
+
+TEST(FlowMms, SpaceOrderOnSkewedStretchedGrid) {
+  expect_space_order(skewed_sizes(), skewed_errors(skewed_sizes(), false, Faces::Imposed));
 }
 
 // The same study on two blocks (the second turned in index space): issue 3 asks for the orders
@@ -182,18 +212,22 @@ TEST(FlowMms, SpaceOrderOnSkewedStretchedGrid) {
 // (tests/flow/test_multiblock.cpp: the two solutions agree to 3e-14), so the orders are those of
 // the one-block grid.
 TEST(FlowMms, SpaceOrderOnTwoBlockGrid) {
-  const Manufactured m;
-  const std::vector<int> sizes =
-      full() ? std::vector<int>{9, 17, 33} : std::vector<int>{13, 17, 21};
-  const double t_end = 0.2;
-  std::vector<Errors> e;
-  for (int n : sizes) {
-    const double dt = 0.05 * 8.0 / (n - 1);
-    e.push_back(errors(m, *run(m, n, dt, t_end, 0.0, 0.0, true)));
-    std::printf("2 blocks, n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, dt,
-                e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
-  }
+  expect_space_order(skewed_sizes(), skewed_errors(skewed_sizes(), true, Faces::Imposed));
+}
+
+// The skewed-grid study with the conditions real boundaries use: the velocity imposed and the
+// exact normal pressure derivative (Neumann, the walls' and inflows' kind), the pressure level
+// free. Not run by default (run with --gtest_also_run_disabled_tests): it does not reach the
+// orders asked. Measured 2026-12-18, 9 -> 17 -> 33: velocity L2 1.73, 1.88, Linf 1.37, 1.90;
+// pressure L2 1.64, 1.84, Linf 1.65, 1.12. The largest pressure errors sit at the first interior
+// points next to the block's edges and corners (the wall-bounded 2D solution shows the same
+// corner effect, docs/numerics.md); the boundary values themselves are third order
+// (FlowSolver.NeumannPressureIsThirdOrderAtObliqueBoundaries).
+TEST(FlowMms, DISABLED_SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
+  const auto sizes = skewed_sizes();
+  const auto e = skewed_errors(sizes, false, Faces::Neumann);
   expect_space_order(sizes, e);
+  EXPECT_GE(pressure_linf_order(sizes, e), 1.8);
 }
 
 // Disabled: on a fixed grid the Rhie-Chow term a [avg(G) - G_face] with a = dt/g0 makes the
@@ -415,13 +449,6 @@ std::vector<Errors> abc_errors(const std::vector<int>& sizes, XFaces x_faces) {
                 n, e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
   }
   return e;
-}
-
-/// The finest pair's pressure Linf order.
-double pressure_linf_order(const std::vector<int>& sizes, const std::vector<Errors>& e) {
-  const std::size_t g = e.size() - 1;
-  const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
-  return std::log(e[g - 1].p_inf / e[g].p_inf) / r;
 }
 
 // Measured 2026-12-17 on 17 -> 25 -> 33: velocity L2 3.11, 3.14 (a uniform periodic grid),
