@@ -19,6 +19,7 @@
 #include "flow/petsc_session.hpp"
 #include "grid/split.hpp"
 #include "parallel/decompose.hpp"
+#include "turbulence/wall_distance.hpp"
 
 namespace carena::flow {
 namespace {
@@ -91,6 +92,37 @@ TEST(MpiFlow, CavityOnFourBlocksOverTheRanksMatchesOneProcess) {
   std::printf("cavity, 4 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
   EXPECT_LT(d[0], 1e-9);
   EXPECT_LT(d[1], 1e-9);
+}
+
+// The wall distance over the ranks: each rank has only its blocks' walls, and the union of all
+// ranks' wall facets must give every point the distance one process finds (the cavity's four
+// walls on 4 blocks over the ranks; the same facets, so the same numbers to round-off).
+TEST(MpiFlow, WallDistanceOverTheRanksMatchesOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const grid::Block box = test::cavity_box(17);
+  grid::Grid one;
+  one.blocks.push_back(box);
+  const grid::Grid four = grid::split_block(box, {2, 2, 1});
+  const FlowSolver serial(one, test::cavity_conditions(), test::tight_settings(0.01, 0.05));
+  const FlowSolver par(four, test::cavity_conditions(), test::tight_settings(0.01, 0.05),
+                       over_world(four));
+  const turbulence::WallDistance ws(serial.geometry(), serial.boundaries());
+  const turbulence::WallDistance wp(par.geometry(), par.boundaries());
+  EXPECT_EQ(ws.wall_triangles(), wp.wall_triangles());
+  std::map<Key, std::size_t> at;
+  for (std::size_t q = 0; q < serial.layout().size(); ++q) {
+    if (serial.layout().owned(q)) at[key(serial.geometry().point(q))] = q;
+  }
+  double d = 0.0;
+  for (std::size_t q = 0; q < par.layout().size(); ++q) {
+    if (!par.layout().real(q)) continue;
+    const auto it = at.find(key(par.geometry().point(q)));
+    ASSERT_NE(it, at.end());
+    d = std::max(d, std::abs(ws.distance()[it->second] - wp.distance()[q]));
+  }
+  double global = 0.0;
+  MPI_Allreduce(&d, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_LT(global, 1e-14);
 }
 
 // The manufactured solution on the skewed cube in two blocks, the second turned in index space,

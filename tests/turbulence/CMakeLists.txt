@@ -1,0 +1,2 @@
+carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp
+  PARTS core grid parallel io forces flow overset turbulence)
