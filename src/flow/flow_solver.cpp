@@ -158,13 +158,59 @@ void FlowSolver::update_contravariant() {
   }
 }
 
+void FlowSolver::set_eddy_viscosity(const std::vector<double>& nu_t) {
+  const std::size_t n = geo_.layout().size();
+  if (nu_t.size() != n)
+    throw Error(
+        fmt::format("flow: the eddy viscosity has {} values for {} stored points", nu_t.size(), n));
+  for (std::size_t q = 0; q < n; ++q) nu_[q] = settings_.nu + nu_t[q];
+  geo_.layout().exchange(nu_);
+  variable_viscosity_ = true;
+}
+
+void FlowSolver::add_transposed_stress() {
+  // d(nu)/dx_k du_k/dx_c: the divergence of nu (grad u)^T less nu d(div u)/dx_c, which is zero
+  // for a divergence-free field; in this form a uniform viscosity adds exactly nothing.
+  // Nodal derivatives by central differences, d/dx_c = (1/J) b^l_c D_l.
+  const Layout& lay = geo_.layout();
+  const std::size_t n = lay.size();
+  for (std::size_t c = 0; c < 3; ++c) stress_source_[c] = total_source_[c];
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+    const Ijk p = lay.ijk(q);
+    Eigen::Matrix3d du = Eigen::Matrix3d::Zero();   // du(k, l) = D_l u_k
+    Eigen::Vector3d dnu = Eigen::Vector3d::Zero();  // D_l nu
+    for (int l = 0; l < 3; ++l) {
+      if (lay.flat(p.block, l)) continue;
+      const auto up = static_cast<std::size_t>(lay.neighbour(p, l, 1));
+      const auto dn = static_cast<std::size_t>(lay.neighbour(p, l, -1));
+      dnu[l] = 0.5 * (nu_[up] - nu_[dn]);
+      for (int k = 0; k < 3; ++k) {
+        const auto& uk = u_[static_cast<std::size_t>(k)];
+        du(k, l) = 0.5 * (uk[up] - uk[dn]);
+      }
+    }
+    Eigen::Matrix3d binv;  // binv(l, c) = b^l_c / J: d/dx_c = sum_l binv(l, c) D_l
+    const double jinv = 1.0 / geo_.jacobian()[q];
+    for (int l = 0; l < 3; ++l) {
+      for (int c = 0; c < 3; ++c) binv(l, c) = geo_.b(l, c)[q] * jinv;
+    }
+    const Eigen::Vector3d grad_nu = binv.transpose() * dnu;  // d(nu)/dx_k
+    const Eigen::Matrix3d grad_u = du * binv;                // du_k/dx_c
+    const Eigen::Vector3d extra = grad_u.transpose() * grad_nu;
+    for (std::size_t c = 0; c < 3; ++c) stress_source_[c][q] += extra[static_cast<int>(c)];
+  }
+}
+
 void FlowSolver::solve_momentum() {
   std::vector<double> rhs, ax;
   double residual = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
+  if (variable_viscosity_) add_transposed_stress();
   for (int c = 0; c < 3; ++c) {
     const auto uc = static_cast<std::size_t>(c);
-    ComponentState s{&u_old_[uc], &u_old2_[uc], &p_, &total_source_[uc]};
+    ComponentState s{&u_old_[uc], &u_old2_[uc], &p_,
+                     variable_viscosity_ ? &stress_source_[uc] : &total_source_[uc]};
     const bool same_matrix = c > 0 && !has_symmetry_;
     momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
     rows_.multiply(u_[uc], ax);

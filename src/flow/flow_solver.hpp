@@ -98,6 +98,13 @@ class FlowSolver {
   void set_source_function(VectorFunction source) { source_function_ = std::move(source); }
   /// Per-point momentum source S_c (e.g. propeller body force), added to the function's.
   std::array<std::vector<double>, 3>& source() { return source_; }
+  /// The eddy viscosity nu_t of every stored point (a turbulence model's; copies are taken from
+  /// their owners). The momentum equations then carry the effective-viscosity stress
+  /// div((nu + nu_t)(grad u + grad u^T)): the first part implicit as before, with the viscosity
+  /// per point, the second, sum_k d(nu_t)/dx_k du_k/dx_c, explicit from the latest iterate.
+  void set_eddy_viscosity(const std::vector<double>& nu_t);
+  /// nu + nu_t per stored point.
+  const std::vector<double>& viscosity() const { return nu_; }
 
   /// Everything the next step depends on (fields at the two last time levels, the last step,
   /// the Rhie-Chow time scale, the outflow shift, step and time), so that a run restored from
@@ -137,6 +144,8 @@ class FlowSolver {
   void check_fields(const char* where) const;
   void solve_momentum();
   void solve_pressure();
+  /// stress_source_ = total_source_ + sum_k d(nu)/dx_k du_k/dx_c at the interior points.
+  void add_transposed_stress();
   std::string block_name_;
   Geometry geo_;
   BoundaryMap bcs_;
@@ -152,6 +161,8 @@ class FlowSolver {
   bool last_converged_ = false;
   std::array<std::vector<double>, 3> xdot_;  ///< grid velocity per point (empty: static grid)
   std::vector<double> p_, nu_;
+  bool variable_viscosity_ = false;  ///< set_eddy_viscosity() was called
+  std::array<std::vector<double>, 3> stress_source_;
   VectorFunction source_function_;
   double time_ = 0.0;
   double last_dt_ = 0.0;

@@ -33,6 +33,13 @@ Eigen::Vector3d Manufactured::velocity(const Eigen::Vector3d& x, double t) const
   return f(t) * v;
 }
 
+Eigen::Matrix3d Manufactured::velocity_gradient(const Eigen::Vector3d& x, double t) const {
+  Eigen::Vector3d v;
+  Eigen::Matrix3d g;
+  phi(*this, x, v, g);
+  return f(t) * g;
+}
+
 double Manufactured::pressure(const Eigen::Vector3d& x, double t) const {
   return f(t) * 0.5 * std::sin(k * x[0] + 0.3) * std::cos(k * x[1] + 0.2) *
          std::sin(k * x[2] + 0.1);

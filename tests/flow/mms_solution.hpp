@@ -18,6 +18,8 @@ struct Manufactured {
   Eigen::Vector3d amp{1.0, 1.0, -2.0};
 
   Eigen::Vector3d velocity(const Eigen::Vector3d& x, double t) const;
+  /// G(c, k) = d u_c / d x_k.
+  Eigen::Matrix3d velocity_gradient(const Eigen::Vector3d& x, double t) const;
   double pressure(const Eigen::Vector3d& x, double t) const;
   Eigen::Vector3d pressure_gradient(const Eigen::Vector3d& x, double t) const;
   /// S = du/dt + (u.grad)u - nu lap u + grad p.

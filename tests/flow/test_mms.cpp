@@ -230,6 +230,67 @@ TEST(FlowMms, DISABLED_SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
   EXPECT_GE(pressure_linf_order(sizes, e), 1.8);
 }
 
+// A variable viscosity, as an eddy viscosity makes it: nu(x) = nu0 (1 + 0.8 sin(3x) cos(2y) sin(2z
+// + 0.4)) + 0.02 x, from 0.002 to 0.038, and the momentum equations' effective-viscosity
+// stress div(nu (grad u + grad u^T)). The source below has both parts; the solver takes the
+// first implicitly with the viscosity per point, the second explicitly (set_eddy_viscosity).
+// Without the second part the errors stopped converging (measured 2026-12-18, short form:
+// velocity L2 orders 0.67, 0.43), so the test sees it. Measured with it: velocity L2 2.06,
+// 2.07, Linf 2.18, 2.25; pressure L2 1.90, 1.85, Linf 1.77, 1.80.
+struct VariableViscosity {
+  test::Manufactured m;
+  double nu0 = 0.01;
+  double nu(const Eigen::Vector3d& x) const {
+    return nu0 * (1.0 +
+                  0.8 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1]) * std::sin(2.0 * x[2] + 0.4)) +
+           0.02 * x[0];
+  }
+  Eigen::Vector3d grad_nu(const Eigen::Vector3d& x) const {
+    const double s0 = std::sin(3.0 * x[0]), c0 = std::cos(3.0 * x[0]);
+    const double s1 = std::sin(2.0 * x[1]), c1 = std::cos(2.0 * x[1]);
+    const double s2 = std::sin(2.0 * x[2] + 0.4), c2 = std::cos(2.0 * x[2] + 0.4);
+    return nu0 * 0.8 *
+               Eigen::Vector3d(3.0 * c0 * c1 * s2, -2.0 * s0 * s1 * s2, 2.0 * s0 * c1 * c2) +
+           Eigen::Vector3d(0.02, 0.0, 0.0);
+  }
+  /// m's source with m.nu lap u replaced by div(nu (grad u + grad u^T)) = nu lap u +
+  /// (grad u + grad u^T) grad nu (div u = 0; lap u = -3 k^2 u for this solution).
+  Eigen::Vector3d source(const Eigen::Vector3d& x, double t) const {
+    const Eigen::Matrix3d g = m.velocity_gradient(x, t);
+    const Eigen::Vector3d lap = -3.0 * m.k * m.k * m.velocity(x, t);
+    return m.source(x, t) + m.nu * lap - nu(x) * lap - (g + g.transpose()) * grad_nu(x);
+  }
+};
+
+TEST(FlowMms, SpaceOrderWithVariableViscosity) {
+  const VariableViscosity v;
+  const auto sizes = skewed_sizes();
+  std::vector<Errors> e;
+  for (int n : sizes) {
+    const double dt = 0.05 * 8.0 / (n - 1);
+    BoundaryCondition bc;
+    bc.patch = "mms";
+    bc.kind = grid::BoundaryKind::Inflow;
+    bc.velocity = [&v](const Eigen::Vector3d& x, double t) { return v.m.velocity(x, t); };
+    bc.pressure = [&v](const Eigen::Vector3d& x, double t) { return v.m.pressure(x, t); };
+    bc.pressure_condition = PressureCondition::Dirichlet;
+    FlowSolver solver(skewed_grid(n, false), {bc}, mms_settings(v.nu0, dt));
+    std::vector<double> nu_t(solver.layout().size());
+    for (std::size_t q = 0; q < nu_t.size(); ++q)
+      nu_t[q] = v.nu(solver.geometry().point(q)) - v.nu0;
+    solver.set_eddy_viscosity(nu_t);
+    solver.set_initial([&v](const Eigen::Vector3d& x, double t) { return v.m.velocity(x, t); },
+                       [&v](const Eigen::Vector3d& x, double t) { return v.m.pressure(x, t); },
+                       0.0);
+    solver.set_source_function([&v](const Eigen::Vector3d& x, double t) { return v.source(x, t); });
+    while (solver.time() < 0.2 * (1.0 - 1e-12)) solver.step(0.2 - solver.time());
+    e.push_back(errors(v.m, solver));
+    std::printf("variable viscosity, n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n,
+                e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
+  }
+  expect_space_order(sizes, e);
+}
+
 // Disabled: on a fixed grid the Rhie-Chow term a [avg(G) - G_face] with a = dt/g0 makes the
 // spatial operator depend on dt at O(dt h^2), so successive dt halvings converge at first order
 // (measured 1.88 then 0.50 on 9^3); see docs/numerics.md, open item.

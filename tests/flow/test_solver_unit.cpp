@@ -63,6 +63,36 @@ TEST(FlowSolver, PoiseuilleFromMomentumSourceIsExact) {
   EXPECT_LT(err, 1e-8);
 }
 
+// An eddy viscosity that is uniform adds exactly what a larger molecular viscosity adds: the
+// explicit part of the effective-viscosity stress, sum_k d(nu_t)/dx_k du_k/dx_c, is then zero
+// (the Poiseuille channel, nu = 0.5 against nu = 0.3 plus nu_t = 0.2, to round-off); and an
+// eddy-viscosity field of the wrong size is an error naming both sizes.
+TEST(FlowSolver, UniformEddyViscosityActsAsMolecularViscosity) {
+  const grid::Block block = channel({6, 17, 2});
+  const BoundaryCondition wall = channel_walls();
+  FlowSettings s = channel_settings();
+  s.max_outer = 5;
+  FlowSolver molecular(block, {wall}, s);
+  s.nu = 0.3;
+  FlowSolver eddy(block, {wall}, s);
+  eddy.set_eddy_viscosity(std::vector<double>(eddy.layout().size(), 0.2));
+  for (FlowSolver* f : {&molecular, &eddy}) {
+    f->set_initial({}, {}, 0.0);
+    for (auto& v : f->source()[0]) v = 2.0;
+    for (int i = 0; i < 10; ++i) f->step();
+  }
+  for (std::size_t q = 0; q < molecular.layout().size(); ++q) {
+    EXPECT_NEAR(eddy.velocity()[0][q], molecular.velocity()[0][q], 1e-12);
+    EXPECT_NEAR(eddy.viscosity()[q], 0.5, 1e-15);
+  }
+  try {
+    eddy.set_eddy_viscosity(std::vector<double>(3, 0.0));
+    FAIL() << "no error for an eddy viscosity of the wrong size";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("3 values for"), std::string::npos) << e.what();
+  }
+}
+
 // Diverging runs stop with the step, block and point: a NaN planted in the initial field is
 // found where it is, and a speed above flow.velocity_limit names the fastest point.
 TEST(FlowSolver, DivergenceNamesStepBlockAndPoint) {
