@@ -14,10 +14,9 @@
 #include "flow/boundary.hpp"
 #include "flow/geometry.hpp"
 #include "flow/sparse_rows.hpp"
+#include "flow/transport_stencil.hpp"
 
 namespace carena::flow {
-
-enum class ConvectionScheme { SecondOrderUpwind, FourthOrderUpwindBiased };
 
 struct MomentumInputs {
   double dt = 1.0;
@@ -38,17 +37,6 @@ struct ComponentState {
   const std::vector<double>* previous2 = nullptr;  ///< u_c^(n-1)
   const std::vector<double>* pressure = nullptr;
   const std::vector<double>* source = nullptr;  ///< S_c per point (may be null)
-};
-
-/// Forwards to a SparseRows, or drops the entries (right-hand side only).
-struct RowSink {
-  SparseRows* rows = nullptr;
-  void begin_row(std::size_t r) {
-    if (rows) rows->begin_row(r);
-  }
-  void add(long col, double value) {
-    if (rows) rows->add(col, value);
-  }
 };
 
 class MomentumAssembler {

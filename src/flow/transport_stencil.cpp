@@ -1,0 +1,96 @@
+#include "flow/transport_stencil.hpp"
+
+#include <algorithm>
+
+namespace carena::flow {
+
+namespace {
+std::size_t uz(long v) {
+  return static_cast<std::size_t>(v);
+}
+struct Stencil {
+  int count = 0;
+  std::array<int, 5> offset{};
+  std::array<double, 5> weight{};
+  void add(int o, double w) {
+    offset[static_cast<std::size_t>(count)] = o;
+    weight[static_cast<std::size_t>(count)] = w;
+    ++count;
+  }
+};
+// d/dxi biased against the flow coming from side `from` (-1: from below, U > 0).
+Stencil upwind(ConvectionScheme scheme, int room_up, int room_down, int from) {
+  Stencil s;
+  const double m = -static_cast<double>(from);  // mirror factor
+  const int f = from;
+  if (scheme == ConvectionScheme::FourthOrderUpwindBiased && room_up >= 3 && room_down >= 1) {
+    s.add(3 * f, -m / 12.0);
+    s.add(2 * f, 6.0 * m / 12.0);
+    s.add(f, -18.0 * m / 12.0);
+    s.add(0, 10.0 * m / 12.0);
+    s.add(-f, 3.0 * m / 12.0);
+  } else if (room_up >= 2) {
+    s.add(2 * f, 0.5 * m);
+    s.add(f, -2.0 * m);
+    s.add(0, 1.5 * m);
+  } else {
+    s.add(-1, -0.5);
+    s.add(1, 0.5);
+  }
+  return s;
+}
+}  // namespace
+
+void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
+                              const std::array<std::vector<double>, 3>& contravariant,
+                              const std::vector<double>& diffusivity, std::size_t n, RowSink& a) {
+  const Layout& lay = geometry.layout();
+  const auto p = lay.ijk(n);
+  const double jinv = 1.0 / geometry.jacobian()[n];
+  const auto& gamma = diffusivity;
+  for (int j = 0; j < 3; ++j) {
+    if (lay.flat(p.block, j)) continue;  // every difference across it is zero
+    const auto up = uz(lay.neighbour(p, j, 1)), dn = uz(lay.neighbour(p, j, -1));
+    // convection: both biased stencils always enter, so the pattern does not change
+    const double u = contravariant[static_cast<std::size_t>(j)][n];
+    const int rm = lay.room(p, j, -1), rp = lay.room(p, j, 1);
+    const Stencil from_below = upwind(scheme, rm, rp, -1);
+    const Stencil from_above = upwind(scheme, rp, rm, 1);
+    for (int t = 0; t < from_below.count; ++t) {
+      const auto ut = static_cast<std::size_t>(t);
+      a.add(lay.neighbour(p, j, from_below.offset[ut]), std::max(u, 0.0) * from_below.weight[ut]);
+    }
+    for (int t = 0; t < from_above.count; ++t) {
+      const auto ut = static_cast<std::size_t>(t);
+      a.add(lay.neighbour(p, j, from_above.offset[ut]), std::min(u, 0.0) * from_above.weight[ut]);
+    }
+    // diffusion, normal part: face values by averaging
+    const auto& gjj = geometry.g(j, j);
+    const double fp = 0.5 * (gamma[n] * gjj[n] + gamma[up] * gjj[up]);
+    const double fm = 0.5 * (gamma[n] * gjj[n] + gamma[dn] * gjj[dn]);
+    a.add(static_cast<long>(up), -jinv * fp);
+    a.add(static_cast<long>(dn), -jinv * fm);
+    a.add(static_cast<long>(n), jinv * (fp + fm));
+    // diffusion, cross terms d/dxi^j (Gamma g^{jl} d/dxi^l), central at the neighbours
+    for (int l = 0; l < 3; ++l) {
+      if (l == j || lay.flat(p.block, l)) continue;
+      const auto& gjl = geometry.g(j, l);
+      for (int sj = -1; sj <= 1; sj += 2) {
+        const auto m = uz(lay.neighbour(p, j, sj));
+        // Where the grid is orthogonal (g^jl exactly zero, Geometry) the cross term is left
+        // out of the pattern: the metrics never change (a moving grid moves rigidly), so every
+        // assembly leaves out the same entries.
+        if (gjl[m] == 0.0) continue;
+        const double w = -jinv * 0.25 * static_cast<double>(sj) * gamma[m] * gjl[m];
+        std::array<int, 3> o{0, 0, 0};
+        o[static_cast<std::size_t>(j)] = sj;
+        o[static_cast<std::size_t>(l)] = 1;
+        a.add(lay.offset(p, o), w);
+        o[static_cast<std::size_t>(l)] = -1;
+        a.add(lay.offset(p, o), -w);
+      }
+    }
+  }
+}
+
+}  // namespace carena::flow
