@@ -3,7 +3,7 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 find_package(MPI REQUIRED COMPONENTS C)
 carena_add_part(flow
   layout.cpp geometry.cpp boundary.cpp sparse_rows.cpp linear_solver.cpp petsc_session.cpp
-  transport_stencil.cpp
+  transport_stencil.cpp scalar_transport.cpp
   momentum.cpp projection.cpp flow_solver.cpp box_grid.cpp flow_config.cpp
   cavity_check.cpp wall_loads.cpp flow_job.cpp)
 target_link_libraries(carena_flow PUBLIC carena_core carena_grid carena_parallel carena_io carena_forces PkgConfig::PETSC MPI::MPI_C)

@@ -10,6 +10,8 @@ carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_uni
   PARTS core grid parallel io forces flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp
   PARTS core grid parallel io forces flow TIMEOUT 900)
+carena_add_gtest(test_flow_scalar LABELS validation SOURCES test_scalar_transport.cpp mms_solution.cpp
+  PARTS core grid parallel io forces flow)
 carena_add_gtest(test_flow_cavity LABELS validation SOURCES test_cavity.cpp
   PARTS core grid parallel io forces flow TIMEOUT 3600)
 

@@ -7,6 +7,7 @@
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
 #include "flow/projection.hpp"
+#include "flow/scalar_transport.hpp"
 #include "mms_solution.hpp"
 
 namespace carena::flow {
@@ -90,6 +91,66 @@ TEST(FlowSolver, UniformEddyViscosityActsAsMolecularViscosity) {
     FAIL() << "no error for an eddy viscosity of the wrong size";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("3 values for"), std::string::npos) << e.what();
+  }
+}
+
+// The scalar transport equation keeps a constant exactly: a value condition equal to it on
+// some faces, a zero gradient on the others, any velocity and diffusivity and no sources (the
+// skewed cube, where the cross-diffusion terms are all present; the constant is 3 to 1e-12).
+// A flow patch without a condition for the scalar is an error that names both.
+TEST(ScalarTransport, ConstantIsKeptAndMissingConditionsAreNamed) {
+  const test::Manufactured m;
+  grid::Block block = test::skewed_cube(9);
+  block.patches().clear();
+  for (int f = 0; f < 6; ++f) {
+    block.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Inflow, f < 2 ? "x" : "other");
+  }
+  const Layout lay(block);
+  const Geometry geo(block, lay);
+  BoundaryCondition x, other;
+  x.patch = "x";
+  x.kind = grid::BoundaryKind::Inflow;
+  other.patch = "other";
+  other.kind = grid::BoundaryKind::Inflow;
+  const BoundaryMap bcs(block, geo, {x, other});
+  ScalarBoundary fixed, free;
+  fixed.patch = "x";
+  fixed.value = [](const Eigen::Vector3d&, double) { return 3.0; };
+  free.patch = "other";
+  free.kind = ScalarBoundary::Kind::ZeroGradient;
+  LinearSolverSettings ls;
+  ls.rtol = 1e-14;
+  ScalarTransport phi("phi", geo, bcs, {fixed, free}, ls);
+  phi.set([](const Eigen::Vector3d&, double) { return 3.0; }, 0.0);
+  std::array<std::vector<double>, 3> contra;
+  for (std::size_t j = 0; j < 3; ++j) {
+    contra[j].resize(lay.size());
+    for (std::size_t q = 0; q < lay.size(); ++q) {
+      const Eigen::Vector3d u = m.velocity(geo.point(q), 0.0);
+      contra[j][q] =
+          (geo.b(static_cast<int>(j), 0)[q] * u[0] + geo.b(static_cast<int>(j), 1)[q] * u[1] +
+           geo.b(static_cast<int>(j), 2)[q] * u[2]) /
+          geo.jacobian()[q];
+    }
+  }
+  std::vector<double> gamma(lay.size());
+  for (std::size_t q = 0; q < lay.size(); ++q) gamma[q] = 0.01 + 0.01 * geo.point(q).x();
+  ScalarStep step;
+  step.dt = 0.1;
+  step.contravariant = &contra;
+  step.diffusivity = &gamma;
+  for (int k = 0; k < 3; ++k) {
+    phi.advance();
+    phi.solve(step);
+  }
+  for (double v : phi.value()) EXPECT_NEAR(v, 3.0, 1e-12);
+  try {
+    const ScalarTransport missing("k", geo, bcs, {fixed}, ls);
+    FAIL() << "no error for a patch without a condition";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("scalar 'k'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'other'"), std::string::npos) << msg;
   }
 }
 

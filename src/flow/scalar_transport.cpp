@@ -1,0 +1,103 @@
+#include "flow/scalar_transport.hpp"
+
+#include "core/error.hpp"
+
+namespace carena::flow {
+
+namespace {
+std::size_t uz(long v) {
+  return static_cast<std::size_t>(v);
+}
+}  // namespace
+
+ScalarTransport::ScalarTransport(std::string name, const Geometry& geometry,
+                                 const BoundaryMap& boundaries,
+                                 const std::vector<ScalarBoundary>& conditions,
+                                 LinearSolverSettings settings)
+    : geo_(geometry),
+      bcs_(boundaries),
+      name_(std::move(name)),
+      conditions_(conditions),
+      solver_(name_, std::move(settings)) {
+  solver_.set_layout(geo_.layout());
+  const std::size_t n = geo_.layout().size();
+  phi_.assign(n, 0.0);
+  phi_old_.assign(n, 0.0);
+  phi_old2_.assign(n, 0.0);
+  point_.resize(bcs_.points().size());
+  for (std::size_t b = 0; b < bcs_.points().size(); ++b) {
+    const BoundaryPoint& bp = bcs_.points()[b];
+    const BoundaryCondition& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
+    int found = -1;
+    for (std::size_t c = 0; c < conditions_.size(); ++c) {
+      if (conditions_[c].patch == bc.patch) found = static_cast<int>(c);
+    }
+    if (found >= 0) {
+      point_[b] = {conditions_[static_cast<std::size_t>(found)].kind, found};
+    } else if (bp.extrapolated || bc.kind == grid::BoundaryKind::Symmetry) {
+      point_[b] = {ScalarBoundary::Kind::ZeroGradient, -1};
+    } else {
+      throw Error("scalar '" + name_ + "': the flow boundary patch '" + bc.patch + "' (" +
+                  grid::to_string(bc.kind) +
+                  ") has no condition for it; give a value or a zero gradient");
+    }
+  }
+}
+
+void ScalarTransport::set(const ScalarFunction& f, double t) {
+  for (std::size_t q = 0; q < phi_.size(); ++q) phi_[q] = f ? f(geo_.point(q), t) : 0.0;
+  phi_old_ = phi_;
+  phi_old2_ = phi_;
+}
+
+void ScalarTransport::advance() {
+  phi_old2_ = phi_old_;
+  phi_old_ = phi_;
+}
+
+LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
+  const Layout& lay = geo_.layout();
+  const std::size_t n = lay.size();
+  std::vector<double> rhs(n, 0.0);
+  rows_.reset(n);
+  RowSink a{&rows_};
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q)) continue;  // a copy: its owner's row
+    a.begin_row(q);
+    const long b = bcs_.point_of(q);
+    if (b >= 0) {
+      const Point& pt = point_[uz(b)];
+      const BoundaryPoint& bp = bcs_.points()[uz(b)];
+      if (pt.kind == ScalarBoundary::Kind::Value) {
+        const auto& f = conditions_[static_cast<std::size_t>(pt.condition)].value;
+        a.add(static_cast<long>(q), 1.0);
+        rhs[q] = f ? f(geo_.point(q), in.time) : 0.0;
+      } else {
+        const auto p = lay.ijk(q);
+        const long n1 = lay.neighbour(p, bp.direction, bp.inward);
+        const long n2 = lay.neighbour(p, bp.direction, 2 * bp.inward);
+        if (n2 >= 0) {
+          a.add(static_cast<long>(q), 1.5);
+          a.add(n1, -2.0);
+          a.add(n2, 0.5);
+        } else {
+          a.add(static_cast<long>(q), 1.0);
+          a.add(n1, -1.0);
+        }
+      }
+      continue;
+    }
+    const double d = in.destruction ? (*in.destruction)[q] : 0.0;
+    a.add(static_cast<long>(q), in.bdf[0] / in.dt + d);
+    rhs[q] = -(in.bdf[1] * phi_old_[q] + in.bdf[2] * phi_old2_[q]) / in.dt;
+    if (in.production) rhs[q] += (*in.production)[q];
+    add_convection_diffusion(geo_, in.scheme, *in.contravariant, *in.diffusivity, q, a);
+  }
+  rows_.finish();
+  solver_.set_matrix(rows_);
+  const LinearSolveResult r = solver_.solve(rhs, phi_);
+  lay.exchange(phi_);
+  return r;
+}
+
+}  // namespace carena::flow

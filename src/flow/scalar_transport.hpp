@@ -1,0 +1,78 @@
+// An implicit transport equation for a scalar carried by the flow (the turbulence quantities k
+// and omega; the level set), on the flow solver's grid and boundaries:
+//   (g0 phi + g1 phi^n + g2 phi^(n-1)) / dt + (U^j/J) dphi/dxi^j
+//     - (1/J) d/dxi^j (Gamma g^{jl} dphi/dxi^l) = P - D phi
+// The same interior discretization as the momentum equations (flow::add_convection_diffusion);
+// P explicit, the destruction rate D >= 0 implicit on the diagonal, so that destruction alone
+// never drives phi negative (Patankar 1980, section 7.2-4, source linearization). Boundary points
+// take a value or a zero gradient along the grid line (second-order one-sided). The matrix
+// pattern is fixed; each solve refills it.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flow/boundary.hpp"
+#include "flow/geometry.hpp"
+#include "flow/linear_solver.hpp"
+#include "flow/sparse_rows.hpp"
+#include "flow/transport_stencil.hpp"
+
+namespace carena::flow {
+
+/// A scalar's condition on one of the flow's boundary patches.
+struct ScalarBoundary {
+  enum class Kind { Value, ZeroGradient };
+  std::string patch;  ///< the flow boundary condition's patch name
+  Kind kind = Kind::Value;
+  ScalarFunction value;  ///< Value: phi at the point and time (zero when empty)
+};
+
+/// What one solve needs beyond the scalar's own time levels.
+struct ScalarStep {
+  double dt = 1.0;
+  std::array<double, 3> bdf{1.0, -1.0, 0.0};  ///< BDF coefficients of phi^(n+1), phi^n, phi^(n-1)
+  double time = 0.0;                          ///< t^(n+1)
+  const std::array<std::vector<double>, 3>* contravariant = nullptr;  ///< U^j / J per point
+  const std::vector<double>* diffusivity = nullptr;                   ///< Gamma per point
+  const std::vector<double>* production = nullptr;                    ///< P per point (null: none)
+  const std::vector<double>* destruction = nullptr;  ///< D >= 0 per point (null: none)
+  ConvectionScheme scheme = ConvectionScheme::SecondOrderUpwind;
+};
+
+class ScalarTransport {
+ public:
+  /// Every flow boundary point takes the condition of its patch; a patch without one is a
+  /// zero gradient where the flow extrapolates its velocity (outflow) or is a symmetry plane,
+  /// and an error naming the scalar and the patch elsewhere.
+  ScalarTransport(std::string name, const Geometry& geometry, const BoundaryMap& boundaries,
+                  const std::vector<ScalarBoundary>& conditions, LinearSolverSettings settings);
+
+  /// Sets phi and both earlier time levels from f at time t.
+  void set(const ScalarFunction& f, double t);
+  /// Starts a step: phi^(n-1) = phi^n, phi^n = phi.
+  void advance();
+  /// phi^(n+1) (into value(), which holds the start: the last iterate).
+  LinearSolveResult solve(const ScalarStep& step);
+
+  const std::string& name() const { return name_; }
+  std::vector<double>& value() { return phi_; }
+  const std::vector<double>& value() const { return phi_; }
+
+ private:
+  struct Point {
+    ScalarBoundary::Kind kind = ScalarBoundary::Kind::Value;
+    int condition = -1;  ///< index into conditions_ (Value)
+  };
+  const Geometry& geo_;
+  const BoundaryMap& bcs_;
+  std::string name_;
+  std::vector<ScalarBoundary> conditions_;
+  std::vector<Point> point_;  ///< per flow boundary point (BoundaryMap::points() order)
+  std::vector<double> phi_, phi_old_, phi_old2_;
+  SparseRows rows_;
+  LinearSolver solver_;
+};
+
+}  // namespace carena::flow
