@@ -33,7 +33,11 @@ ScalarTransport::ScalarTransport(std::string name, const Geometry& geometry,
       if (conditions_[c].patch == bc.patch) found = static_cast<int>(c);
     }
     if (found >= 0) {
-      point_[b] = {conditions_[static_cast<std::size_t>(found)].kind, found};
+      auto kind = conditions_[static_cast<std::size_t>(found)].kind;
+      if (kind == ScalarBoundary::Kind::Inflow) {
+        kind = bp.extrapolated ? ScalarBoundary::Kind::ZeroGradient : ScalarBoundary::Kind::Value;
+      }
+      point_[b] = {kind, found};
     } else if (bp.extrapolated || bc.kind == grid::BoundaryKind::Symmetry) {
       point_[b] = {ScalarBoundary::Kind::ZeroGradient, -1};
     } else {
@@ -69,9 +73,9 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
       const Point& pt = point_[uz(b)];
       const BoundaryPoint& bp = bcs_.points()[uz(b)];
       if (pt.kind == ScalarBoundary::Kind::Value) {
-        const auto& f = conditions_[static_cast<std::size_t>(pt.condition)].value;
+        const ScalarBoundary& c = conditions_[static_cast<std::size_t>(pt.condition)];
         a.add(static_cast<long>(q), 1.0);
-        rhs[q] = f ? f(geo_.point(q), in.time) : 0.0;
+        rhs[q] = c.field ? (*c.field)[q] : c.value ? c.value(geo_.point(q), in.time) : 0.0;
       } else {
         const auto p = lay.ijk(q);
         const long n1 = lay.neighbour(p, bp.direction, bp.inward);

@@ -21,12 +21,17 @@
 
 namespace carena::flow {
 
-/// A scalar's condition on one of the flow's boundary patches.
+/// A scalar's condition on one of the flow's boundary patches. Value: phi given; ZeroGradient;
+/// Inflow: the value where the flow imposes its velocity and a zero gradient where it
+/// extrapolates it (a far field's outflow part).
 struct ScalarBoundary {
-  enum class Kind { Value, ZeroGradient };
+  enum class Kind { Value, ZeroGradient, Inflow };
   std::string patch;  ///< the flow boundary condition's patch name
   Kind kind = Kind::Value;
-  ScalarFunction value;  ///< Value: phi at the point and time (zero when empty)
+  ScalarFunction value;  ///< phi at the point and time (zero when empty)
+  /// phi per stored point instead of `value` (e.g. a wall value that depends on the first
+  /// point's height); read at every solve.
+  const std::vector<double>* field = nullptr;
 };
 
 /// What one solve needs beyond the scalar's own time levels.

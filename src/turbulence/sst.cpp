@@ -1,0 +1,202 @@
+#include "turbulence/sst.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace carena::turbulence {
+
+SstTerms SstModel::closure(const SstConstants& c, const SstPoint& p) {
+  SstTerms t;
+  const Eigen::Matrix3d s = 0.5 * (p.grad_u + p.grad_u.transpose());
+  t.strain = std::sqrt(2.0 * s.cwiseProduct(s).sum());
+  const double k = std::max(p.k, 0.0), w = p.omega, d = p.wall_distance;
+  const double gkgw = p.grad_k.dot(p.grad_omega);
+  if (!(d > 0.0)) {  // on the wall: the inner layer
+    t.f1 = 1.0;
+    t.f2 = 1.0;
+  } else if (std::isfinite(d)) {
+    const double cd = std::max(2.0 * c.sigma_w2 * gkgw / w, 1e-10);
+    const double r = std::sqrt(k) / (c.beta_star * w * d);
+    const double v = 500.0 * p.nu / (d * d * w);
+    const double arg1 = std::min(std::max(r, v), 4.0 * c.sigma_w2 * k / (cd * d * d));
+    const double arg2 = std::max(2.0 * r, v);
+    t.f1 = std::tanh(std::pow(arg1, 4));
+    t.f2 = std::tanh(arg2 * arg2);
+  }  // no wall at all: both zero, the outer set
+  const auto blend = [&t](double inner, double outer) {
+    return t.f1 * inner + (1.0 - t.f1) * outer;
+  };
+  t.sigma_k = blend(c.sigma_k1, c.sigma_k2);
+  t.sigma_w = blend(c.sigma_w1, c.sigma_w2);
+  t.nu_t = c.a1 * k / std::max(c.a1 * w, t.strain * t.f2);
+  t.k_production = std::min(t.nu_t * t.strain * t.strain, 10.0 * c.beta_star * k * w);
+  t.k_destruction = c.beta_star * w;
+  const double cross = 2.0 * (1.0 - t.f1) * c.sigma_w2 * gkgw / w;
+  t.w_production = blend(c.alpha1, c.alpha2) * t.strain * t.strain + std::max(cross, 0.0);
+  t.w_destruction = blend(c.beta1, c.beta2) * w + std::max(-cross, 0.0) / w;
+  return t;
+}
+
+SstModel::SstModel(flow::FlowSolver& flow, SstSettings settings)
+    : flow_(flow), settings_(std::move(settings)), distance_(flow.geometry(), flow.boundaries()) {
+  const double nu = flow_.settings().nu;
+  const double speed = settings_.freestream.norm();
+  if (!(settings_.intensity > 0.0) || !(settings_.viscosity_ratio > 0.0) || !(speed > 0.0) ||
+      !(nu > 0.0)) {
+    throw Error(
+        "SST: the free-stream turbulence needs a positive intensity, viscosity ratio, free-stream "
+        "speed and viscosity (got " +
+        std::to_string(settings_.intensity) + ", " + std::to_string(settings_.viscosity_ratio) +
+        ", " + std::to_string(speed) + " m/s, " + std::to_string(nu) + " m^2/s)");
+  }
+  const double ui = settings_.intensity * speed;
+  k_inf_ = 1.5 * ui * ui;
+  w_inf_ = k_inf_ / (settings_.viscosity_ratio * nu);
+  const flow::Layout& lay = flow_.layout();
+  const std::size_t n = lay.size();
+  w_wall_.assign(n, w_inf_);
+  update_wall_omega();
+
+  std::vector<flow::ScalarBoundary> kb, wb;
+  for (const auto& bc : flow_.boundaries().conditions()) {
+    flow::ScalarBoundary k, w;
+    k.patch = w.patch = bc.patch;
+    switch (bc.kind) {
+      case grid::BoundaryKind::Wall:
+        k.value = [](const Eigen::Vector3d&, double) { return 0.0; };
+        w.field = &w_wall_;
+        break;
+      case grid::BoundaryKind::Inflow:
+      case grid::BoundaryKind::FarField:
+        k.kind = w.kind = flow::ScalarBoundary::Kind::Inflow;
+        k.value = [v = k_inf_](const Eigen::Vector3d&, double) { return v; };
+        w.value = [v = w_inf_](const Eigen::Vector3d&, double) { return v; };
+        break;
+      default: k.kind = w.kind = flow::ScalarBoundary::Kind::ZeroGradient; break;
+    }
+    kb.push_back(std::move(k));
+    wb.push_back(std::move(w));
+  }
+  k_ = std::make_unique<flow::ScalarTransport>("k", flow_.geometry(), flow_.boundaries(), kb,
+                                               settings_.solver);
+  w_ = std::make_unique<flow::ScalarTransport>("omega", flow_.geometry(), flow_.boundaries(), wb,
+                                               settings_.solver);
+  for (auto* v : {&nu_t_, &f1_, &gamma_k_, &gamma_w_, &pk_, &dk_, &pw_, &dw_}) v->assign(n, 0.0);
+  set([this](const Eigen::Vector3d&, double) { return k_inf_; },
+      [this](const Eigen::Vector3d&, double) { return w_inf_; });
+  flow_.stages().add("turbulence", [this] { solve(); });
+}
+
+void SstModel::update_wall_omega() {
+  // omega at a wall point from its first interior point's wall distance (Menter 1994: 10 times
+  // the near-wall solution 6 nu / (beta1 y^2) at y = d1)
+  const flow::Layout& lay = flow_.layout();
+  const double nu = flow_.settings().nu;
+  for (const auto& bp : flow_.boundaries().points()) {
+    const auto& bc = flow_.boundaries().conditions()[static_cast<std::size_t>(bp.condition)];
+    if (bc.kind != grid::BoundaryKind::Wall) continue;
+    const long n1 = lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward);
+    if (n1 < 0) continue;
+    const double d1 = distance_.distance()[static_cast<std::size_t>(n1)];
+    if (d1 > 0.0) w_wall_[bp.node] = 60.0 * nu / (settings_.constants.beta1 * d1 * d1);
+  }
+  lay.exchange(w_wall_);
+}
+
+void SstModel::set(const flow::ScalarFunction& k, const flow::ScalarFunction& omega) {
+  k_->set(k, flow_.time());
+  w_->set(omega, flow_.time());
+  evaluate();
+  flow_.set_eddy_viscosity(nu_t_);
+}
+
+void SstModel::evaluate() {
+  const flow::Geometry& geo = flow_.geometry();
+  const flow::Layout& lay = flow_.layout();
+  const std::size_t n = lay.size();
+  const double nu = flow_.settings().nu;
+  // index differences D_l of the velocity components, k and omega
+  std::array<std::array<std::vector<double>, 3>, 5> diff;
+  const std::array<const std::vector<double>*, 5> fields{
+      &flow_.velocity()[0], &flow_.velocity()[1], &flow_.velocity()[2], &k_->value(), &w_->value()};
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    for (int l = 0; l < 3; ++l)
+      diff[f][static_cast<std::size_t>(l)] = geo.difference(*fields[f], l);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    if (lay.empty(q)) continue;
+    Eigen::Matrix3d binv;  // binv(l, c) = b^l_c / J: d/dx_c = sum_l binv(l, c) D_l
+    const double jinv = 1.0 / geo.jacobian()[q];
+    for (int l = 0; l < 3; ++l) {
+      for (int c = 0; c < 3; ++c) binv(l, c) = geo.b(l, c)[q] * jinv;
+    }
+    const auto grad = [&](std::size_t f) {
+      const Eigen::Vector3d dl(diff[f][0][q], diff[f][1][q], diff[f][2][q]);
+      return Eigen::Vector3d(binv.transpose() * dl);
+    };
+    SstPoint p;
+    p.k = k_->value()[q];
+    p.omega = w_->value()[q];
+    p.nu = nu;
+    p.wall_distance = distance_.distance()[q];
+    for (std::size_t i = 0; i < 3; ++i) p.grad_u.row(static_cast<int>(i)) = grad(i).transpose();
+    p.grad_k = grad(3);
+    p.grad_omega = grad(4);
+    const SstTerms t = closure(settings_.constants, p);
+    nu_t_[q] = t.nu_t;
+    f1_[q] = t.f1;
+    gamma_k_[q] = nu + t.sigma_k * t.nu_t;
+    gamma_w_[q] = nu + t.sigma_w * t.nu_t;
+    pk_[q] = t.k_production;
+    dk_[q] = t.k_destruction;
+    pw_[q] = t.w_production;
+    dw_[q] = t.w_destruction;
+  }
+  lay.exchange(nu_t_);
+}
+
+void SstModel::solve() {
+  if (flow_.steps() != last_step_) {  // the first outer iteration of a step
+    k_->advance();
+    w_->advance();
+    last_step_ = flow_.steps();
+  }
+  const flow::MomentumInputs& in = flow_.step_inputs();
+  evaluate();
+  flow::ScalarStep step;
+  step.dt = in.dt;
+  step.bdf = in.bdf;
+  step.time = in.time;
+  step.contravariant = in.contravariant;
+  step.scheme = in.scheme;
+  clipped_ = 0;
+  // the two equations with the same closure terms, then the eddy viscosity from both
+  step.diffusivity = &gamma_k_;
+  step.production = &pk_;
+  step.destruction = &dk_;
+  k_->solve(step);
+  for (double& v : k_->value()) {
+    if (v < 0.0) {
+      v = 0.0;
+      ++clipped_;
+    }
+  }
+  step.diffusivity = &gamma_w_;
+  step.production = &pw_;
+  step.destruction = &dw_;
+  w_->solve(step);
+  const double floor = 1e-10 * w_inf_;
+  for (double& v : w_->value()) {
+    if (v < floor) {
+      v = floor;
+      ++clipped_;
+    }
+  }
+  evaluate();
+  flow_.set_eddy_viscosity(nu_t_);
+}
+
+}  // namespace carena::turbulence
