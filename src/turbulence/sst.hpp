@@ -68,6 +68,9 @@ class SstModel {
   /// and omega to the free stream, and adds the "turbulence" stage to the flow's outer
   /// iterations (which then sets the flow's eddy viscosity). The flow must outlive the model.
   SstModel(flow::FlowSolver& flow, SstSettings settings);
+  /// The flow's stage and the wall condition refer to this object: it stays where it is.
+  SstModel(const SstModel&) = delete;
+  SstModel& operator=(const SstModel&) = delete;
 
   double freestream_k() const { return k_inf_; }
   double freestream_omega() const { return w_inf_; }
