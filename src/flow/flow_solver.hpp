@@ -133,7 +133,8 @@ class FlowSolver {
     return settings_.motion.moving() ? settings_.motion.position(x0, time_) : x0;
   }
   /// The step under way (valid inside step(), e.g. in an added stage): dt, BDF coefficients,
-  /// t^(n+1), the convecting velocity U^j / J of the latest iterate, the viscosity.
+  /// t^(n+1), the convecting velocity U^j / J of this outer iteration (formed at its start,
+  /// before the momentum solve), the viscosity.
   const MomentumInputs& step_inputs() const { return inputs_; }
   Stages& stages() { return stages_; }
   Timers& timers() { return timers_; }

@@ -91,14 +91,25 @@ SstModel::SstModel(flow::FlowSolver& flow, SstSettings settings)
 }
 
 void SstModel::update_wall_omega() {
-  // omega at a wall point from its first interior point's wall distance (Menter 1994: 10 times
-  // the near-wall solution 6 nu / (beta1 y^2) at y = d1)
+  // omega at a wall point from the wall distance of the interior point next to it (Menter
+  // 1994: 10 times the near-wall solution 6 nu / (beta1 y^2) at y = d1). That point is one step
+  // inward in every direction in which the wall point lies on the edge of the domain: the
+  // normal neighbour on a face, the diagonal one at an edge or a corner (whose normal neighbour
+  // lies on the other wall, at distance 0).
   const flow::Layout& lay = flow_.layout();
   const double nu = flow_.settings().nu;
   for (const auto& bp : flow_.boundaries().points()) {
     const auto& bc = flow_.boundaries().conditions()[static_cast<std::size_t>(bp.condition)];
     if (bc.kind != grid::BoundaryKind::Wall) continue;
-    const long n1 = lay.neighbour(lay.ijk(bp.node), bp.direction, bp.inward);
+    const flow::Ijk p = lay.ijk(bp.node);
+    std::array<int, 3> in{0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      if (lay.neighbour(p, d, -1) < 0 && lay.neighbour(p, d, 1) >= 0)
+        in[static_cast<std::size_t>(d)] = 1;
+      if (lay.neighbour(p, d, 1) < 0 && lay.neighbour(p, d, -1) >= 0)
+        in[static_cast<std::size_t>(d)] = -1;
+    }
+    const long n1 = lay.offset(p, in);
     if (n1 < 0) continue;
     const double d1 = distance_.distance()[static_cast<std::size_t>(n1)];
     if (d1 > 0.0) w_wall_[bp.node] = 60.0 * nu / (settings_.constants.beta1 * d1 * d1);
@@ -109,6 +120,17 @@ void SstModel::update_wall_omega() {
 void SstModel::set(const flow::ScalarFunction& k, const flow::ScalarFunction& omega) {
   k_->set(k, flow_.time());
   w_->set(omega, flow_.time());
+  const flow::Layout& lay = flow_.layout();
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (lay.empty(q)) continue;
+    if (!(k_->value()[q] >= 0.0) || !(w_->value()[q] > 0.0)) {
+      throw Error("SST: the initial k must be >= 0 and omega > 0 everywhere; at (" +
+                  std::to_string(flow_.geometry().point(q).x()) + ", " +
+                  std::to_string(flow_.geometry().point(q).y()) + ", " +
+                  std::to_string(flow_.geometry().point(q).z()) + ") k = " +
+                  std::to_string(k_->value()[q]) + ", omega = " + std::to_string(w_->value()[q]));
+    }
+  }
   evaluate();
   flow_.set_eddy_viscosity(nu_t_);
 }
@@ -172,16 +194,18 @@ void SstModel::solve() {
   step.time = in.time;
   step.contravariant = in.contravariant;
   step.scheme = in.scheme;
-  clipped_ = 0;
   // the two equations with the same closure terms, then the eddy viscosity from both
   step.diffusivity = &gamma_k_;
   step.production = &pk_;
   step.destruction = &dk_;
+  const flow::Layout& lay = flow_.layout();
+  std::vector<char> clipped(lay.size(), 0);  // owned points whose k or omega was clipped
   k_->solve(step);
-  for (double& v : k_->value()) {
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    double& v = k_->value()[q];
     if (v < 0.0) {
       v = 0.0;
-      ++clipped_;
+      clipped[q] = 1;
     }
   }
   step.diffusivity = &gamma_w_;
@@ -189,12 +213,16 @@ void SstModel::solve() {
   step.destruction = &dw_;
   w_->solve(step);
   const double floor = 1e-10 * w_inf_;
-  for (double& v : w_->value()) {
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    double& v = w_->value()[q];
     if (v < floor) {
       v = floor;
-      ++clipped_;
+      clipped[q] = 1;
     }
   }
+  double count = 0.0;
+  for (std::size_t q = 0; q < lay.size(); ++q) count += lay.owned(q) && clipped[q] ? 1.0 : 0.0;
+  clipped_ = static_cast<long>(lay.sum(count));
   evaluate();
   flow_.set_eddy_viscosity(nu_t_);
 }

@@ -66,7 +66,9 @@ class SstModel {
 
   /// Builds the wall distance and the two equations on the flow's grid and boundaries, sets k
   /// and omega to the free stream, and adds the "turbulence" stage to the flow's outer
-  /// iterations (which then sets the flow's eddy viscosity). The flow must outlive the model.
+  /// iterations (which then sets the flow's eddy viscosity). The stage refers to the model:
+  /// the model must live as long as the flow steps. The equations are convected with the
+  /// velocity of the outer iteration's start (the flow's U^j/J), the closure takes the latest.
   SstModel(flow::FlowSolver& flow, SstSettings settings);
   /// The flow's stage and the wall condition refer to this object: it stays where it is.
   SstModel(const SstModel&) = delete;
@@ -79,9 +81,10 @@ class SstModel {
   const std::vector<double>& eddy_viscosity() const { return nu_t_; }
   const std::vector<double>& f1() const { return f1_; }
   const WallDistance& wall_distance() const { return distance_; }
-  /// Points whose k or omega a solve left below its floor (clipped), in the last solve.
+  /// Points (owned, over all ranks) whose k or omega the last solve left below its floor.
   long clipped() const { return clipped_; }
-  /// Sets k and omega everywhere (e.g. an analytic start), and the eddy viscosity from them.
+  /// Sets k and omega everywhere (e.g. an analytic start), and the eddy viscosity from them;
+  /// carena::Error naming the point where k < 0 or omega <= 0.
   void set(const flow::ScalarFunction& k, const flow::ScalarFunction& omega);
 
  private:

@@ -28,7 +28,7 @@ WallDistance::WallDistance(const flow::Geometry& geometry, const flow::BoundaryM
   update();
 }
 
-std::vector<double> WallDistance::local_triangles() const {
+std::vector<double> WallDistance::local_triangles(std::string& problem) const {
   const flow::Layout& lay = geo_.layout();
   std::vector<double> out;
   const auto put = [&out](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -47,21 +47,21 @@ std::vector<double> WallDistance::local_triangles() const {
           p[static_cast<std::size_t>(d)] == lay.n(p.block, d) - 1 && lay.neighbour(p, d, 1) < 0;
       if (!low && !high) continue;
       const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-      // a corner one step along t1 and/or t2; a flat direction's step is its period
+      // a corner one step along t1 and/or t2; crossing a periodic seam (a flat direction's
+      // step always crosses it) adds the period's translation, where the grid is now
       const auto corner = [&](int s1, int s2, Eigen::Vector3d& x) {
         std::array<int, 3> off{0, 0, 0};
         Eigen::Vector3d shift = Eigen::Vector3d::Zero();
         for (const auto& [t, s] : {std::pair{t1, s1}, std::pair{t2, s2}}) {
           if (s == 0) continue;
-          if (lay.flat(p.block, t)) {
-            shift += geo_.rotation() * lay.period(p.block, t);  // where the grid is now
-            if (!(lay.period(p.block, t).norm() > 0.0)) {
-              throw Error("wall distance: block '" + lay.block_name(p.block) +
-                          "' has a flat direction without a translation (a wedge); the wall "
-                          "distance needs the wall's extent across it");
-            }
-          } else {
-            off[static_cast<std::size_t>(t)] = s;
+          off[static_cast<std::size_t>(t)] = s;
+          if (!lay.periodic(p.block, t) || p[static_cast<std::size_t>(t)] + s < lay.n(p.block, t))
+            continue;
+          shift += geo_.rotation() * lay.period(p.block, t);
+          if (lay.flat(p.block, t) && !(lay.period(p.block, t).norm() > 0.0) && problem.empty()) {
+            problem = "wall distance: block '" + lay.block_name(p.block) +
+                      "' has a flat direction without a translation (a wedge); the wall "
+                      "distance needs the wall's extent across it";
           }
         }
         const long c = lay.offset(p, off);
@@ -80,7 +80,14 @@ std::vector<double> WallDistance::local_triangles() const {
 
 void WallDistance::update() {
   const flow::Layout& lay = geo_.layout();
-  std::vector<double> all = local_triangles();
+  std::string problem;
+  std::vector<double> all = local_triangles(problem);
+  // every rank throws, so that none waits in the gathers below
+  if (lay.max(problem.empty() ? 0.0 : 1.0) > 0.0) {
+    throw Error(problem.empty() ? "wall distance: a block of another rank has a flat direction "
+                                  "without a translation (a wedge)"
+                                : problem);
+  }
   if (lay.ranks() > 1) {  // every rank's triangles on every rank
     const std::vector<double> mine = std::move(all);
     const int n = static_cast<int>(mine.size());

@@ -7,12 +7,15 @@
 // differs by at most the facets' sagitta, O(h^2). Over MPI every rank contributes its own wall
 // quads and all ranks query the union, so a wall on another rank counts. One-cell-thick 2D
 // grids (a flat direction) take their quads across one period, so the wall is a strip and the
-// distance is the 2D one. Recomputed by update() when walls move relative to the points.
+// distance is the 2D one; a wall quad across a periodic seam takes the period's translation.
+// update() recomputes the distances from the current positions; nothing calls it yet, since no
+// run moves walls relative to the points (overset bodies will).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "flow/boundary.hpp"
@@ -33,8 +36,9 @@ class WallDistance {
   std::size_t wall_triangles() const { return triangles_; }
 
  private:
-  /// This rank's wall triangles, nine coordinates each (three corners).
-  std::vector<double> local_triangles() const;
+  /// This rank's wall triangles, nine coordinates each (three corners); `problem` names a
+  /// grid whose walls cannot be triangulated (empty otherwise).
+  std::vector<double> local_triangles(std::string& problem) const;
 
   const flow::Geometry& geo_;
   const flow::BoundaryMap& bcs_;

@@ -64,10 +64,12 @@ TEST(FlowSolver, PoiseuilleFromMomentumSourceIsExact) {
   EXPECT_LT(err, 1e-8);
 }
 
-// An eddy viscosity that is uniform adds exactly what a larger molecular viscosity adds: the
-// explicit part of the effective-viscosity stress, sum_k d(nu_t)/dx_k du_k/dx_c, is then zero
-// (the Poiseuille channel, nu = 0.5 against nu = 0.3 plus nu_t = 0.2, to round-off); and an
-// eddy-viscosity field of the wrong size is an error naming both sizes.
+// An eddy viscosity that is uniform adds exactly what a larger molecular viscosity adds (the
+// Poiseuille channel, nu = 0.5 against nu = 0.3 plus nu_t = 0.2, to round-off): the per-point
+// viscosity reaches the implicit viscous term. This cannot see the explicit part of the
+// effective-viscosity stress, which is zero for a uniform nu_t; FlowMms.
+// SpaceOrderWithVariableViscosity checks that. An eddy-viscosity field of the wrong size is an
+// error naming both sizes.
 TEST(FlowSolver, UniformEddyViscosityActsAsMolecularViscosity) {
   const grid::Block block = channel({6, 17, 2});
   const BoundaryCondition wall = channel_walls();

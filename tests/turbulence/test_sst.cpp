@@ -3,8 +3,11 @@
 // turbulence, whose k and omega have an exact solution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
 #include "turbulence/sst.hpp"
 
@@ -72,6 +75,40 @@ TEST(SstClosure, LimitersActInStrongShear) {
   EXPECT_NEAR(t.f2, 1.0, 1e-12);
   EXPECT_NEAR(t.nu_t, kC.a1 * p.k / 100.0, 1e-15);
   EXPECT_NEAR(t.k_production, 10.0 * kC.beta_star * p.k * p.omega, 1e-12);  // nu_t S^2 = 31
+}
+
+// Wall values of omega in a closed box (the four walls of a one-cell-thick cavity): every wall
+// point, corners included, takes 60 nu / (beta1 d1^2) with d1 the wall distance of the interior
+// point next to it (the diagonal one at a corner), never the free-stream value; k is 0 there.
+TEST(SstModel, WallOmegaIsSetAtEveryWallPointIncludingCorners) {
+  flow::BoxSpec spec;
+  spec.points = {9, 9, 2};
+  grid::Block b = flow::make_box(spec);
+  std::vector<flow::BoundaryCondition> walls;
+  for (const char* name : {"imin", "imax", "jmin", "jmax"}) {
+    flow::BoundaryCondition w;
+    w.patch = name;
+    walls.push_back(w);
+  }
+  flow::FlowSettings fs;
+  fs.nu = 1e-3;
+  fs.dt = 0.01;
+  flow::FlowSolver flow(b, walls, fs);
+  flow.set_initial({}, {}, 0.0);
+  SstModel sst(flow, SstSettings{});
+  flow.step();
+  const double h = 1.0 / 8.0;
+  int corners = 0;
+  for (const auto& bp : flow.boundaries().points()) {
+    const Eigen::Vector3d x = flow.geometry().point(bp.node);
+    const bool corner =
+        std::min(x.x(), 1.0 - x.x()) < 1e-12 && std::min(x.y(), 1.0 - x.y()) < 1e-12;
+    corners += corner ? 1 : 0;
+    // the interior neighbour is h from the nearest wall, also diagonally at a corner
+    EXPECT_NEAR(sst.omega()[bp.node], 60.0 * fs.nu / (kC.beta1 * h * h), 1e-9) << x.transpose();
+    EXPECT_EQ(sst.k()[bp.node], 0.0);
+  }
+  EXPECT_EQ(corners, 4);
 }
 
 // Decaying homogeneous turbulence (no mean flow, triply periodic, no wall: the outer set):

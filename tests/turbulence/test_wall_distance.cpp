@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "flow/box_grid.hpp"
@@ -120,6 +122,54 @@ TEST(WallDistance, CurvedWallsCostTheFacetsSagittaOnly) {
                 chords[g - 1], chords[g], err[g - 1], err[g], order);
     EXPECT_GE(order, 1.95);
   }
+}
+
+// A wavy wall, periodic along it: the wall quad across the seam joins the last plane to the
+// first one shifted by the period (without the shift it spanned the whole period, and points
+// above mid-channel were given distances of 0.005 instead of about 1). Exact: the distance to
+// the same polyline, periodic images included, by brute force.
+TEST(WallDistance, PeriodicWavyWallIsExactToItsFacets) {
+  const int ni = 33, nj = 17;
+  const double pi = std::numbers::pi;
+  grid::Block b("wavy", ni, nj, 2);
+  const auto floor = [](double x) { return 0.5 * (1.0 + std::cos(x)); };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const double x = 2.0 * pi * i / (ni - 1), yw = floor(x);
+        b.set_point(i, j, k, {x, yw + (2.0 - yw) * j / (nj - 1), 0.1 * k});
+      }
+  b.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
+  b.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
+  b.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
+  b.set_face(grid::Face::JMax, grid::BoundaryKind::Symmetry, "top");
+  b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+  b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  const flow::Layout lay(b);
+  const flow::Geometry geo(b, lay);
+  std::vector<flow::BoundaryCondition> bcs(2);
+  bcs[0].patch = "wall";
+  bcs[1].patch = "top";
+  bcs[1].kind = grid::BoundaryKind::Symmetry;
+  const flow::BoundaryMap map(b, geo, bcs);
+  const WallDistance wd(geo, map);
+  EXPECT_EQ(wd.wall_triangles(), 2u * (ni - 1));
+  double worst = 0.0;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    const Eigen::Vector2d x = geo.point(q).head<2>();
+    double d = std::numeric_limits<double>::infinity();
+    for (int image = -1; image <= 1; ++image) {
+      for (int i = 0; i + 1 < ni; ++i) {
+        const double x0 = 2.0 * pi * (i / (ni - 1.0) + image);
+        const double x1 = 2.0 * pi * ((i + 1) / (ni - 1.0) + image);
+        const Eigen::Vector2d a(x0, floor(x0)), c(x1, floor(x1));
+        const double s = std::clamp((x - a).dot(c - a) / (c - a).squaredNorm(), 0.0, 1.0);
+        d = std::min(d, (x - (a + s * (c - a))).norm());
+      }
+    }
+    worst = std::max(worst, std::abs(wd.distance()[q] - d));
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 // After a rigid motion of the whole grid its walls move with it: the distances do not change.
