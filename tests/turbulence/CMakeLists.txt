@@ -1,2 +1,9 @@
+# The SST tests run the flow solver, so PETSc and OpenMPI keep their allocations to process exit
+# as in tests/flow: leak detection is off for them in sanitizer builds (the other AddressSanitizer
+# checks stay on).
+set(_turbulence_env "")
+if(CARENA_SANITIZE)
+  set(_turbulence_env "ASAN_OPTIONS=detect_leaks=0")
+endif()
 carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp test_sst.cpp
-  PARTS core grid parallel io forces flow overset turbulence)
+  PARTS core grid parallel io forces flow overset turbulence ENVIRONMENT ${_turbulence_env})
