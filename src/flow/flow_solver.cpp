@@ -397,9 +397,12 @@ StepReport FlowSolver::step(double dt_limit) {
   report_.cfl = dt * speed;
   for (int k = 0; k < settings_.max_outer; ++k) {
     report_.outer = k;
+    report_.other_residual = 0.0;
     stages_.run(timers_);
     check_fields("after the outer iteration");
-    if (k > 0 && report_.momentum_residual < settings_.outer_tolerance) break;
+    if (k > 0 && report_.momentum_residual < settings_.outer_tolerance &&
+        report_.other_residual < settings_.outer_tolerance)
+      break;
   }
   report_.outer += 1;
   last_converged_ = report_.momentum_residual < settings_.outer_tolerance;

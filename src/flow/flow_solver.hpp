@@ -81,6 +81,9 @@ struct StepReport {
   double continuity_residual = 0.0;  ///< max |div U| before the last projection
   int momentum_iterations = 0;       ///< linear iterations, all components, last outer iteration
   int pressure_iterations = 0;
+  /// The largest residual other stages reported (report_residual: the turbulence equations),
+  /// last outer iteration, relative as the momentum residual is.
+  double other_residual = 0.0;
 };
 
 class FlowSolver {
@@ -131,6 +134,12 @@ class FlowSolver {
   /// Where a point of the block as built is now (the identity on a static grid).
   Eigen::Vector3d moved(const Eigen::Vector3d& x0) const {
     return settings_.motion.moving() ? settings_.motion.position(x0, time_) : x0;
+  }
+  /// A stage's residual for this outer iteration, relative to its first outer iteration of
+  /// the step (like the momentum residual): the outer iterations stop only when every
+  /// reported residual is below the outer tolerance as well.
+  void report_residual(double relative) {
+    report_.other_residual = std::max(report_.other_residual, relative);
   }
   /// The step under way (valid inside step(), e.g. in an added stage): dt, BDF coefficients,
   /// t^(n+1), the convecting velocity U^j / J of this outer iteration (formed at its start,

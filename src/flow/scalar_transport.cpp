@@ -1,5 +1,7 @@
 #include "flow/scalar_transport.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace carena::flow {
@@ -98,6 +100,16 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
     add_convection_diffusion(geo_, in.scheme, *in.contravariant, *in.diffusivity, q, a);
   }
   rows_.finish();
+  std::vector<double> ax;
+  rows_.multiply(phi_, ax);
+  double r2 = 0.0, b2 = 0.0;
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q)) continue;
+    r2 += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
+    b2 += rhs[q] * rhs[q];
+  }
+  start_residual_ = std::sqrt(lay.sum(r2));
+  rhs_norm_ = std::sqrt(lay.sum(b2));
   solver_.set_matrix(rows_);
   const LinearSolveResult r = solver_.solve(rhs, phi_);
   lay.exchange(phi_);

@@ -60,6 +60,10 @@ class ScalarTransport {
   void advance();
   /// phi^(n+1) (into value(), which holds the start: the last iterate).
   LinearSolveResult solve(const ScalarStep& step);
+  /// |A phi - b| of the last solve's start (the iterate it began from) and |b|, over the owned
+  /// rows.
+  double start_residual() const { return start_residual_; }
+  double rhs_norm() const { return rhs_norm_; }
 
   const std::string& name() const { return name_; }
   std::vector<double>& value() { return phi_; }
@@ -78,6 +82,7 @@ class ScalarTransport {
   std::vector<double> phi_, phi_old_, phi_old2_;
   SparseRows rows_;
   LinearSolver solver_;
+  double start_residual_ = 0.0, rhs_norm_ = 0.0;
 };
 
 }  // namespace carena::flow

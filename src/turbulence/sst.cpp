@@ -180,8 +180,18 @@ void SstModel::evaluate() {
   lay.exchange(nu_t_);
 }
 
+double SstModel::relative_residual(const flow::ScalarTransport& eq, double& first) const {
+  // as the flow's momentum residual: relative to the step's first outer iteration, and zero
+  // below what the linear solver's own tolerance leaves of the right-hand side
+  const double floor = std::max(1e-12, settings_.solver.rtol) * eq.rhs_norm();
+  const double r = eq.start_residual();
+  if (new_step_) first = r;
+  return r <= floor ? 0.0 : r / std::max(first, floor);
+}
+
 void SstModel::solve() {
-  if (flow_.steps() != last_step_) {  // the first outer iteration of a step
+  new_step_ = flow_.steps() != last_step_;
+  if (new_step_) {  // the first outer iteration of a step
     k_->advance();
     w_->advance();
     last_step_ = flow_.steps();
@@ -201,6 +211,7 @@ void SstModel::solve() {
   const flow::Layout& lay = flow_.layout();
   std::vector<char> clipped(lay.size(), 0);  // owned points whose k or omega was clipped
   k_->solve(step);
+  const double rk = relative_residual(*k_, first_k_);
   for (std::size_t q = 0; q < lay.size(); ++q) {
     double& v = k_->value()[q];
     if (v < 0.0) {
@@ -212,6 +223,7 @@ void SstModel::solve() {
   step.production = &pw_;
   step.destruction = &dw_;
   w_->solve(step);
+  flow_.report_residual(std::max(rk, relative_residual(*w_, first_w_)));
   const double floor = 1e-10 * w_inf_;
   for (std::size_t q = 0; q < lay.size(); ++q) {
     double& v = w_->value()[q];

@@ -10,7 +10,8 @@
 //   CD = max(2 sigma_w2 (1/w) grad k . grad w, 1e-10)
 // with alpha, beta, sigma_k, sigma_w blended by F1 between the inner (1) and outer (2) sets.
 // The two equations are flow::ScalarTransport solves inside the flow's outer iterations (a flow
-// stage after the pressure correction), destruction implicit; the cross-diffusion term enters
+// stage after the pressure correction, whose residuals join the flow's convergence test),
+// destruction implicit; the cross-diffusion term enters
 // as production where positive and as destruction where negative, so neither solve is pushed
 // below zero by its sources. Walls: k = 0, omega = 60 nu / (beta1 d1^2) (Menter 1994, d1 the
 // first point's wall distance); inflows: the free-stream values from a turbulence intensity
@@ -94,6 +95,9 @@ class SstModel {
   /// F1, F2, nu_t and the source terms at every point from the current fields.
   void evaluate();
   void update_wall_omega();
+  /// The start residual of an equation's last solve relative to the step's first (`first`,
+  /// set at a step's first outer iteration), for the flow's convergence test.
+  double relative_residual(const flow::ScalarTransport& eq, double& first) const;
 
   flow::FlowSolver& flow_;
   SstSettings settings_;
@@ -103,6 +107,8 @@ class SstModel {
   std::unique_ptr<flow::ScalarTransport> k_, w_;
   std::vector<double> nu_t_, f1_, gamma_k_, gamma_w_, pk_, dk_, pw_, dw_;
   long last_step_ = -1;
+  bool new_step_ = false;
+  double first_k_ = 0.0, first_w_ = 0.0;
   long clipped_ = 0;
 };
 

@@ -156,6 +156,29 @@ TEST(ScalarTransport, ConstantIsKeptAndMissingConditionsAreNamed) {
   }
 }
 
+// A stage's reported residual joins the convergence test of the outer iterations: one that
+// stays above the tolerance holds every step to max_outer, one that reports 0 leaves the count
+// the momentum residual alone gives.
+TEST(FlowSolver, ReportedResidualsHoldTheOuterIterations) {
+  const grid::Block block = channel({6, 17, 2});
+  FlowSettings s = channel_settings();
+  s.max_outer = 7;
+  std::array<int, 3> outer{};
+  for (int variant = 0; variant < 3; ++variant) {
+    FlowSolver f(block, {channel_walls()}, s);
+    f.set_initial({}, {}, 0.0);
+    for (auto& v : f.source()[0]) v = 2.0;
+    if (variant > 0) {
+      const double reported = variant == 1 ? 0.0 : 1.0;
+      f.stages().add("other", [&f, reported] { f.report_residual(reported); });
+    }
+    for (int i = 0; i < 3; ++i) outer[static_cast<std::size_t>(variant)] = f.step().outer;
+  }
+  EXPECT_LT(outer[0], s.max_outer);
+  EXPECT_EQ(outer[1], outer[0]);
+  EXPECT_EQ(outer[2], s.max_outer);
+}
+
 // Diverging runs stop with the step, block and point: a NaN planted in the initial field is
 // found where it is, and a speed above flow.velocity_limit names the fastest point.
 TEST(FlowSolver, DivergenceNamesStepBlockAndPoint) {
