@@ -190,11 +190,7 @@ void FlowSolver::add_transposed_stress() {
         du(k, l) = 0.5 * (uk[up] - uk[dn]);
       }
     }
-    Eigen::Matrix3d binv;  // binv(l, c) = b^l_c / J: d/dx_c = sum_l binv(l, c) D_l
-    const double jinv = 1.0 / geo_.jacobian()[q];
-    for (int l = 0; l < 3; ++l) {
-      for (int c = 0; c < 3; ++c) binv(l, c) = geo_.b(l, c)[q] * jinv;
-    }
+    const Eigen::Matrix3d binv = geo_.cartesian_derivatives(q);
     const Eigen::Vector3d grad_nu = binv.transpose() * dnu;  // d(nu)/dx_k
     const Eigen::Matrix3d grad_u = du * binv;                // du_k/dx_c
     const Eigen::Vector3d extra = grad_u.transpose() * grad_nu;

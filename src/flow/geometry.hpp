@@ -38,6 +38,17 @@ class Geometry {
   /// seam in direction d (a coordinate's translation, or a product's).
   std::vector<double> difference(const std::vector<double>& f, int d,
                                  const std::vector<double>& shift = {}) const;
+  /// The matrix (l, c) = b^l_c / J at stored point n, which turns index differences into
+  /// Cartesian derivatives: df/dx_c = sum_l (l, c) D_l f (a gradient is its transpose times
+  /// (D_0 f, D_1 f, D_2 f)).
+  Eigen::Matrix3d cartesian_derivatives(std::size_t n) const {
+    Eigen::Matrix3d m;
+    const double jinv = 1.0 / jac_[n];
+    for (int l = 0; l < 3; ++l) {
+      for (int c = 0; c < 3; ++c) m(l, c) = b(l, c)[n] * jinv;
+    }
+    return m;
+  }
   /// sum_j D_j b^j_i: the discrete GCL residual for coordinate i.
   std::vector<double> gcl_residual(int i) const;
 

@@ -150,11 +150,7 @@ void SstModel::evaluate() {
   }
   for (std::size_t q = 0; q < n; ++q) {
     if (lay.empty(q)) continue;
-    Eigen::Matrix3d binv;  // binv(l, c) = b^l_c / J: d/dx_c = sum_l binv(l, c) D_l
-    const double jinv = 1.0 / geo.jacobian()[q];
-    for (int l = 0; l < 3; ++l) {
-      for (int c = 0; c < 3; ++c) binv(l, c) = geo.b(l, c)[q] * jinv;
-    }
+    const Eigen::Matrix3d binv = geo.cartesian_derivatives(q);
     const auto grad = [&](std::size_t f) {
       const Eigen::Vector3d dl(diff[f][0][q], diff[f][1][q], diff[f][2][q]);
       return Eigen::Vector3d(binv.transpose() * dl);
