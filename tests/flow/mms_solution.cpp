@@ -86,4 +86,20 @@ grid::Block skewed_cube(int n) {
   return b;
 }
 
+std::array<std::vector<double>, 3> contravariant(const Geometry& geometry, const Manufactured& m,
+                                                 double t) {
+  const std::size_t n = geometry.layout().size();
+  std::array<std::vector<double>, 3> out;
+  for (auto& c : out) c.assign(n, 0.0);
+  for (std::size_t q = 0; q < n; ++q) {
+    const Eigen::Vector3d u = m.velocity(geometry.point(q), t);
+    for (int j = 0; j < 3; ++j) {
+      const double bu =
+          geometry.b(j, 0)[q] * u[0] + geometry.b(j, 1)[q] * u[1] + geometry.b(j, 2)[q] * u[2];
+      out[static_cast<std::size_t>(j)][q] = bu / geometry.jacobian()[q];
+    }
+  }
+  return out;
+}
+
 }  // namespace carena::flow::test

@@ -7,7 +7,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <vector>
 
+#include "flow/geometry.hpp"
 #include "grid/block.hpp"
 
 namespace carena::flow::test {
@@ -29,5 +32,10 @@ struct Manufactured {
 /// n^3 points on the unit cube, stretched toward x = 0 and y = 0 and sheared/warped so that no
 /// grid line is straight or orthogonal inside. Every face is a "mms" patch.
 grid::Block skewed_cube(int n);
+
+/// The convecting velocity U^j / J = b^j . u / J of m's velocity at time t at every stored
+/// point (what flow::ScalarStep takes).
+std::array<std::vector<double>, 3> contravariant(const Geometry& geometry, const Manufactured& m,
+                                                 double t);
 
 }  // namespace carena::flow::test

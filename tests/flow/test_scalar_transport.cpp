@@ -75,7 +75,6 @@ ScalarErrors solve_skewed(int n) {
   const std::size_t np = lay.size();
   std::array<std::vector<double>, 3> contra;
   std::vector<double> gamma(np), production(np), destruction(np, s.destruction);
-  for (auto& c : contra) c.resize(np);
   for (std::size_t q = 0; q < np; ++q) gamma[q] = s.gamma(geo.point(q));
   const double dt = 0.05 * 8.0 / (n - 1), t_end = 0.2;
   double t = 0.0, last_dt = 0.0;
@@ -88,14 +87,8 @@ ScalarErrors solve_skewed(int n) {
       const double w = h / last_dt;
       step.bdf = {(1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)};
     }
-    for (std::size_t q = 0; q < np; ++q) {
-      const Eigen::Vector3d x = geo.point(q), u = s.m.velocity(x, step.time);
-      for (int j = 0; j < 3; ++j) {
-        const double bu = geo.b(j, 0)[q] * u[0] + geo.b(j, 1)[q] * u[1] + geo.b(j, 2)[q] * u[2];
-        contra[static_cast<std::size_t>(j)][q] = bu / geo.jacobian()[q];
-      }
-      production[q] = s.production(x, step.time);
-    }
+    contra = test::contravariant(geo, s.m, step.time);
+    for (std::size_t q = 0; q < np; ++q) production[q] = s.production(geo.point(q), step.time);
     step.contravariant = &contra;
     step.diffusivity = &gamma;
     step.production = &production;

@@ -124,17 +124,7 @@ TEST(ScalarTransport, ConstantIsKeptAndMissingConditionsAreNamed) {
   ls.rtol = 1e-14;
   ScalarTransport phi("phi", geo, bcs, {fixed, free}, ls);
   phi.set([](const Eigen::Vector3d&, double) { return 3.0; }, 0.0);
-  std::array<std::vector<double>, 3> contra;
-  for (std::size_t j = 0; j < 3; ++j) {
-    contra[j].resize(lay.size());
-    for (std::size_t q = 0; q < lay.size(); ++q) {
-      const Eigen::Vector3d u = m.velocity(geo.point(q), 0.0);
-      contra[j][q] =
-          (geo.b(static_cast<int>(j), 0)[q] * u[0] + geo.b(static_cast<int>(j), 1)[q] * u[1] +
-           geo.b(static_cast<int>(j), 2)[q] * u[2]) /
-          geo.jacobian()[q];
-    }
-  }
+  const auto contra = test::contravariant(geo, m, 0.0);
   std::vector<double> gamma(lay.size());
   for (std::size_t q = 0; q < lay.size(); ++q) gamma[q] = 0.01 + 0.01 * geo.point(q).x();
   ScalarStep step;
