@@ -11,6 +11,42 @@
 
 namespace carena::flow {
 
+namespace {
+
+/// PETSc's default test, with its divergence test taken relative to the starting residual
+/// instead of |b|: a transport equation whose terms are far larger than its right-hand side
+/// (omega near a wall, where destruction balances diffusion at 1e14 while |b| is 1e9) starts
+/// from a good iterate whose residual is nonetheless above 1e4 |b|, and PETSc would call that
+/// diverged before the first iteration. The relative tolerance stays relative to |b|.
+struct Convergence {
+  void* fallback = nullptr;  ///< KSPConvergedDefault's context
+  PetscReal start = 0.0;     ///< residual norm at iteration 0
+};
+
+PetscErrorCode converged(KSP ksp, PetscInt n, PetscReal rnorm, KSPConvergedReason* reason,
+                         void* ctx) {
+  auto* c = static_cast<Convergence*>(ctx);
+  if (n == 0) c->start = rnorm;
+  PetscErrorCode ierr = KSPConvergedDefault(ksp, n, rnorm, reason, c->fallback);
+  if (ierr) return ierr;
+  if (*reason == KSP_DIVERGED_DTOL) {
+    PetscReal dtol = 0.0;
+    ierr = KSPGetTolerances(ksp, nullptr, nullptr, &dtol, nullptr);
+    if (ierr) return ierr;
+    if (rnorm < dtol * c->start) *reason = KSP_CONVERGED_ITERATING;
+  }
+  return 0;
+}
+
+PetscErrorCode destroy_convergence(void* ctx) {
+  auto* c = static_cast<Convergence*>(ctx);
+  const PetscErrorCode ierr = KSPConvergedDefaultDestroy(c->fallback);
+  delete c;
+  return ierr;
+}
+
+}  // namespace
+
 struct LinearSolver::Impl {
   Mat a = nullptr;
   Vec b = nullptr, x = nullptr;
@@ -115,6 +151,10 @@ void LinearSolver::set_matrix(const SparseRows& m) {
       }
     }
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
+    auto* test = new Convergence;
+    petsc_check(KSPConvergedDefaultCreate(&test->fallback), "KSPConvergedDefaultCreate");
+    petsc_check(KSPSetConvergenceTest(s.ksp, converged, test, destroy_convergence),
+                "KSPSetConvergenceTest");
     for (const auto& option : set_here) {
       petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
     }
