@@ -1,5 +1,6 @@
 #include "flow/scalar_transport.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -82,7 +83,14 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
         const auto p = lay.ijk(q);
         const long n1 = lay.neighbour(p, bp.direction, bp.inward);
         const long n2 = lay.neighbour(p, bp.direction, 2 * bp.inward);
-        if (n2 >= 0) {
+        // positive: the second-order extrapolation (4 phi1 - phi2) / 3 only where the
+        // iterate keeps it non-negative, phi0 = phi1 elsewhere (the n2 entry stays in the
+        // pattern with a zero weight)
+        if (n2 >= 0 && in.positive && 4.0 * phi_[uz(n1)] < phi_[uz(n2)]) {
+          a.add(static_cast<long>(q), 1.0);
+          a.add(n1, -1.0);
+          a.add(n2, 0.0);
+        } else if (n2 >= 0) {
           a.add(static_cast<long>(q), 1.5);
           a.add(n1, -2.0);
           a.add(n2, 0.5);
@@ -93,9 +101,18 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
       }
       continue;
     }
-    const double d = in.destruction ? (*in.destruction)[q] : 0.0;
+    double d = in.destruction ? (*in.destruction)[q] : 0.0;
+    double history = -(in.bdf[1] * phi_old_[q] + in.bdf[2] * phi_old2_[q]) / in.dt;
+    if (in.positive && history < 0.0) {
+      // BDF2's history term turns negative where phi fell by more than 4 over the last step:
+      // it enters as a rate on the diagonal, -history / phi at the iterate, which at
+      // convergence (iterate = solution) is the same equation. An iterate at or near zero
+      // caps the rate at 1e3 / dt (where the plain equation's solution would be negative).
+      d -= history / std::max(phi_[q], -1e-3 * history * in.dt);
+      history = 0.0;
+    }
     a.add(static_cast<long>(q), in.bdf[0] / in.dt + d);
-    rhs[q] = -(in.bdf[1] * phi_old_[q] + in.bdf[2] * phi_old2_[q]) / in.dt;
+    rhs[q] = history;
     if (in.production) rhs[q] += (*in.production)[q];
     add_convection_diffusion(geo_, in.scheme, *in.contravariant, *in.diffusivity, q, a);
   }

@@ -44,6 +44,12 @@ struct ScalarStep {
   const std::vector<double>* production = nullptr;                    ///< P per point (null: none)
   const std::vector<double>* destruction = nullptr;  ///< D >= 0 per point (null: none)
   ConvectionScheme scheme = ConvectionScheme::SecondOrderUpwind;
+  /// Keep a non-negative phi non-negative (the turbulence quantities), with first-order
+  /// convection and an orthogonal grid: a negative BDF2 history term goes to the diagonal as
+  /// a rate (lagged on the iterate), and a zero-gradient boundary extrapolates at first order
+  /// where the second-order value would be negative. Both leave the converged equation of
+  /// every interior point unchanged.
+  bool positive = false;
 };
 
 class ScalarTransport {
@@ -68,6 +74,9 @@ class ScalarTransport {
   const std::string& name() const { return name_; }
   std::vector<double>& value() { return phi_; }
   const std::vector<double>& value() const { return phi_; }
+  /// phi^n, the last time level (a checkpoint's; advance() makes phi^(n-1) from it).
+  std::vector<double>& previous() { return phi_old_; }
+  const std::vector<double>& previous() const { return phi_old_; }
 
  private:
   struct Point {

@@ -23,7 +23,11 @@ Stencil upwind(ConvectionScheme scheme, int room_up, int room_down, int from) {
   Stencil s;
   const double m = -static_cast<double>(from);  // mirror factor
   const int f = from;
-  if (scheme == ConvectionScheme::FourthOrderUpwindBiased && room_up >= 3 && room_down >= 1) {
+  if (scheme == ConvectionScheme::FirstOrderUpwind && room_up >= 1) {
+    s.add(f, -m);
+    s.add(0, m);
+  } else if (scheme == ConvectionScheme::FourthOrderUpwindBiased && room_up >= 3 &&
+             room_down >= 1) {
     s.add(3 * f, -m / 12.0);
     s.add(2 * f, 6.0 * m / 12.0);
     s.add(f, -18.0 * m / 12.0);

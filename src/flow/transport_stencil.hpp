@@ -15,7 +15,9 @@
 
 namespace carena::flow {
 
-enum class ConvectionScheme { SecondOrderUpwind, FourthOrderUpwindBiased };
+/// First-order upwind is monotone (a positive scheme: with a diagonal destruction term the
+/// matrix is an M-matrix on orthogonal grids); the turbulence equations use it by default.
+enum class ConvectionScheme { SecondOrderUpwind, FourthOrderUpwindBiased, FirstOrderUpwind };
 
 /// Forwards to a SparseRows, or drops the entries (right-hand side only).
 struct RowSink {

@@ -6,6 +6,7 @@ if(CARENA_SANITIZE)
   set(_flow_env "ASAN_OPTIONS=detect_leaks=0")
 endif()
 carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_unit.cpp mms_solution.cpp
+  test_scalar_positivity.cpp
   test_wall_loads.cpp test_open_boundaries.cpp test_moving_grid.cpp test_multiblock.cpp
   PARTS core grid parallel io forces flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp

@@ -56,7 +56,8 @@ struct ScalarErrors {
 
 /// Solves to t = 0.2 on n^3 points of the skewed cube, dt proportional to h, the exact value on
 /// every face; errors at the interior points.
-ScalarErrors solve_skewed(int n) {
+ScalarErrors solve_skewed(int n, ConvectionScheme scheme = ConvectionScheme::SecondOrderUpwind,
+                          bool positive = false) {
   const ScalarSolution s;
   const grid::Block block = test::skewed_cube(n);
   const Layout lay(block);
@@ -93,6 +94,8 @@ ScalarErrors solve_skewed(int n) {
     step.diffusivity = &gamma;
     step.production = &production;
     step.destruction = &destruction;
+    step.scheme = scheme;
+    step.positive = positive;
     phi.advance();
     phi.solve(step);
     t += h;
@@ -132,6 +135,29 @@ TEST(ScalarTransport, SpaceOrderOnSkewedStretchedGrid) {
     if (g + 1 == e.size()) {
       EXPECT_GE(o2, 1.9);
       EXPECT_GE(oi, 1.9);
+    }
+  }
+}
+
+// The turbulence equations' convection: first-order upwind, with the positivity form on (which
+// leaves this solution, positive and slowly varying, untouched). Required on the finest pair, as
+// for the second-order schemes: the formal order less 0.1, 0.9, in L2 and Linf (measured
+// 2026-12-18 on 17 -> 33 -> 65: L2 0.99, 1.00; Linf 0.87, 0.92, rising from 0.73 on 9 -> 17).
+TEST(ScalarTransport, FirstOrderUpwindIsFirstOrder) {
+  const std::vector<int> sizes{17, 33, 65};
+  std::vector<ScalarErrors> e;
+  for (int n : sizes) {
+    e.push_back(solve_skewed(n, ConvectionScheme::FirstOrderUpwind, true));
+    std::printf("scalar upwind1, n = %d: L2 %.3e Linf %.3e\n", n, e.back().l2, e.back().linf);
+  }
+  for (std::size_t g = 1; g < e.size(); ++g) {
+    const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
+    const double o2 = std::log(e[g - 1].l2 / e[g].l2) / r;
+    const double oi = std::log(e[g - 1].linf / e[g].linf) / r;
+    std::printf("order %d -> %d: L2 %.2f Linf %.2f\n", sizes[g - 1], sizes[g], o2, oi);
+    if (g + 1 == e.size()) {
+      EXPECT_GE(o2, 0.9);
+      EXPECT_GE(oi, 0.9);
     }
   }
 }
