@@ -9,6 +9,7 @@
 #include "grid/box.hpp"
 #include "grid/foil_grid.hpp"
 #include "grid/ogrid.hpp"
+#include "grid/plate.hpp"
 
 namespace carena::grid {
 
@@ -48,7 +49,7 @@ const bool declared =
                       "Grid generation: `carena run` with [case] job = \"grid\", or "
                       "`carena grid generate`.")
             .add(KeySpec::string("type", "box", "generator")
-                     .choices({"box", "ogrid", "foil", "annulus"}))
+                     .choices({"box", "ogrid", "foil", "annulus", "plate"}))
             .add(KeySpec::real("min_scaled_jacobian", 1e-6, "-",
                                "points or cells with a scaled Jacobian at or below this are "
                                "invalid")
@@ -97,6 +98,37 @@ const bool declared =
                      .range(3, 100000))
             .add(KeySpec::real("wake_length", 15.0, "-", "C-grid: cut length in chords").above(0.0))
             .add(KeySpec::real("span", 1.0, "m", "extrusion length along z").above(0.0))
+            .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000))) &&
+    SchemaRegistry::instance().add(
+        SectionSchema("grid.plate",
+                      "Zero-pressure-gradient flat plate (NASA TMR 2DZP): the plate on y = 0 "
+                      "from x = 0 to length, a symmetry plane ahead of it; a family of grids by "
+                      "level (every 2^level-th point of the finest grid)")
+            .add(KeySpec::real("upstream", 1.0 / 3.0, "m",
+                               "symmetry plane ahead of the leading edge")
+                     .above(0.0))
+            .add(KeySpec::real("length", 2.0, "m", "plate length").above(0.0))
+            .add(KeySpec::real("height", 1.0, "m", "domain height").above(0.0))
+            .add(KeySpec::integer("ni_upstream", 49,
+                                  "finest grid: points from the inflow to the leading edge")
+                     .range(3, 100000))
+            .add(KeySpec::integer("ni_plate", 225, "finest grid: points along the plate")
+                     .range(3, 100000))
+            .add(KeySpec::integer("nj", 193, "finest grid: points from the wall to the top")
+                     .range(3, 100000))
+            .add(KeySpec::real("first_x", 5e-4, "m",
+                               "finest grid: streamwise spacing on both sides of the leading "
+                               "edge")
+                     .above(0.0))
+            .add(KeySpec::string("stretch_y", "geometric", "wall-normal distribution")
+                     .choices({"geometric", "tanh"}))
+            .add(KeySpec::real("first_y", 2e-6, "m", "finest grid: first spacing at the wall")
+                     .above(0.0))
+            .add(KeySpec::integer("level", 0,
+                                  "coarsening: every 2^level-th point of the finest grid in "
+                                  "each direction")
+                     .range(0, 10))
+            .add(KeySpec::real("span", 0.1, "m", "extrusion length along z").above(0.0))
             .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000))) &&
     SchemaRegistry::instance().add(
         SectionSchema("grid.annulus",
@@ -245,6 +277,35 @@ Block make_annulus(const Section& s) {
   return guarded(s, "first_radial", [&] { return generate_annulus(p); });
 }
 
+Block make_plate(const Section& s) {
+  PlateParams p;
+  p.upstream = s.real("upstream");
+  p.length = s.real("length");
+  p.height = s.real("height");
+  p.ni_upstream = s.integer32("ni_upstream");
+  p.ni_plate = s.integer32("ni_plate");
+  p.nj = s.integer32("nj");
+  p.first_x = s.real("first_x");
+  if (!(p.first_x < p.upstream) || !(p.first_x < p.length))
+    s.fail("first_x", "must be below both upstream and length");
+  p.wall.kind = stretch_kind_from_string(s.string("stretch_y"));
+  p.wall.first_spacing = s.real("first_y");
+  if (!(p.wall.first_spacing < p.height)) s.fail("first_y", "must be below height");
+  p.level = s.integer32("level");
+  p.span = s.real("span");
+  p.nk = s.integer32("nk");
+  const int stride = 1 << p.level;
+  for (const char* key : {"ni_upstream", "ni_plate", "nj"}) {
+    const int cells = s.integer32(key) - 1;
+    if (cells % stride != 0 || cells / stride < 2) {
+      s.fail(key, fmt::format("{} cells do not coarsen to level {}: they must divide by {} and "
+                              "leave at least 2",
+                              cells, p.level, stride));
+    }
+  }
+  return guarded(s, "first_y", [&] { return generate_plate(p); });
+}
+
 }  // namespace
 
 GridSpec read_grid_spec(Case& config) {
@@ -263,6 +324,7 @@ Grid generate_grid(Case& config) {
   if (spec.type == "ogrid") grid.blocks.push_back(make_ogrid(s));
   if (spec.type == "foil") grid.blocks.push_back(make_foil(s));
   if (spec.type == "annulus") grid.blocks.push_back(make_annulus(s));
+  if (spec.type == "plate") grid.blocks.push_back(make_plate(s));
   return grid;
 }
 

@@ -13,6 +13,7 @@
 #include "grid/foil_grid.hpp"
 #include "grid/metrics.hpp"
 #include "grid/ogrid.hpp"
+#include "grid/plate.hpp"
 #include "grid/quality.hpp"
 
 namespace carena::grid {
@@ -107,6 +108,53 @@ TEST(OGrid, CircleCountsSpacingClosureAndTags) {
   EXPECT_NE(find_patch(b, Face::KMax, BoundaryKind::Symmetry), nullptr);
   const auto r = check_valid(b);
   EXPECT_LT(r.blocks[0].skewness.max, 1e-9);  // polar grid: orthogonal everywhere
+}
+
+TEST(Plate, FamilyLevelsAreTheFinestGridWithLinesRemoved) {
+  PlateParams p;
+  p.ni_upstream = 17;
+  p.ni_plate = 33;
+  p.nj = 25;
+  p.first_x = 1e-3;
+  p.wall = {StretchKind::Geometric, StretchSide::Start, 1e-5};
+  const Block fine = generate_plate(p);
+  EXPECT_EQ(fine.ni(), 17 + 33 - 1);
+  EXPECT_EQ(fine.nj(), 25);
+  EXPECT_EQ(fine.nk(), 2);
+  check_valid(fine);
+  // the leading edge at i = 16, spaced first_x on both sides; the wall spacing at y = 0
+  EXPECT_NEAR(fine.point(16, 0, 0).x(), 0.0, 1e-15);
+  EXPECT_NEAR(fine.point(17, 0, 0).x(), 1e-3, 1e-12);
+  EXPECT_NEAR(fine.point(15, 0, 0).x(), -1e-3, 1e-12);
+  EXPECT_NEAR(fine.point(0, 0, 0).x(), -1.0 / 3.0, 1e-14);
+  EXPECT_NEAR(fine.point(fine.ni() - 1, 0, 0).x(), 2.0, 1e-14);
+  EXPECT_NEAR(fine.point(0, 1, 0).y(), 1e-5, 1e-15);
+  EXPECT_NEAR(fine.point(0, fine.nj() - 1, 0).y(), 1.0, 1e-14);
+  // jmin: symmetry up to the leading edge, the wall from it on (both hold that point)
+  const Patch* sym = find_patch(fine, Face::JMin, BoundaryKind::Symmetry);
+  const Patch* wall = find_patch(fine, Face::JMin, BoundaryKind::Wall);
+  ASSERT_TRUE(sym && wall);
+  EXPECT_EQ(sym->name, "symmetry");
+  EXPECT_EQ(sym->end[0], 17);
+  EXPECT_EQ(wall->name, "plate");
+  EXPECT_EQ(wall->begin[0], 16);
+  EXPECT_TRUE(find_patch(fine, Face::IMin, BoundaryKind::Inflow));
+  EXPECT_TRUE(find_patch(fine, Face::IMax, BoundaryKind::Outflow));
+  EXPECT_TRUE(find_patch(fine, Face::JMax, BoundaryKind::FarField));
+  for (int level = 1; level <= 2; ++level) {
+    SCOPED_TRACE("level " + std::to_string(level));
+    p.level = level;
+    const Block coarse = generate_plate(p);
+    const int s = 1 << level;
+    EXPECT_EQ(coarse.ni(), 16 / s + 32 / s + 1);
+    EXPECT_EQ(coarse.nj(), 24 / s + 1);
+    for (int j = 0; j < coarse.nj(); ++j)
+      for (int i = 0; i < coarse.ni(); ++i)
+        EXPECT_EQ((coarse.point(i, j, 0) - fine.point(s * i, s * j, 0)).norm(), 0.0);
+    EXPECT_EQ(find_patch(coarse, Face::JMin, BoundaryKind::Wall)->begin[0], 16 / s);
+  }
+  p.level = 4;  // 16 cells ahead of the edge, 32 along, 24 high: 24 does not divide by 16
+  EXPECT_THROW(generate_plate(p), Error);
 }
 
 TEST(Extrude, OneCellThickWithSymmetryFaces) {
