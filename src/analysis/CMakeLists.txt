@@ -1,5 +1,5 @@
 carena_add_part(analysis
-  imo_criteria.cpp maneuver_history.cpp maneuver_job.cpp maneuver_report.cpp
+  grid_uncertainty.cpp imo_criteria.cpp maneuver_history.cpp maneuver_job.cpp maneuver_report.cpp
   maneuver_simulation.cpp metric_table.cpp sweep.cpp sweep_command.cpp turning_metrics.cpp
   zigzag_metrics.cpp)
 target_link_libraries(carena_analysis PUBLIC carena_core carena_io carena_motion carena_control

@@ -1,4 +1,4 @@
-carena_add_gtest(test_analysis LABELS unit SOURCES test_metrics.cpp
+carena_add_gtest(test_analysis LABELS unit SOURCES test_metrics.cpp test_grid_uncertainty.cpp
   PARTS core grid io motion control sbs analysis)
 carena_add_gtest(test_maneuver_cases LABELS regression SOURCES test_maneuver_cases.cpp
   PARTS core grid io motion control sbs analysis)
