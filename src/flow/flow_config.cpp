@@ -120,9 +120,12 @@ const bool declared = [] {
             .add(KeySpec::real("vortex_core", 0.5, "m",
                                "core radius rc: u_theta = Gamma/(2 pi r) (1 - exp(-r^2/rc^2))")
                      .above(0.0)));
-  for (const char* name : {"flow.momentum_solver", "flow.pressure_solver"}) {
+  for (const char* name :
+       {"flow.momentum_solver", "flow.pressure_solver", "flow.turbulence_solver"}) {
     const bool p = std::string(name) == "flow.pressure_solver";
-    SectionSchema section(name, "PETSc KSP settings of a linear system");
+    SectionSchema section(name, std::string(name) == "flow.turbulence_solver"
+                                    ? "PETSc KSP settings of the turbulence equations"
+                                    : "PETSc KSP settings of a linear system");
     section.add(KeySpec::string("ksp", p ? "gmres" : "bcgs", "PETSc Krylov method"))
         .add(KeySpec::string("pc", p ? "hypre" : "bjacobi", "PETSc preconditioner"))
         .add(KeySpec::string("hypre", "boomeramg", "hypre preconditioner when pc = hypre"))
@@ -150,6 +153,24 @@ const bool declared = [] {
     }
     r.add(std::move(section));
   }
+  r.add(SectionSchema("flow.turbulence",
+                      "Turbulence model (docs/turbulence.md): its transport equations join the "
+                      "outer iterations, its eddy viscosity the momentum equations. Inflows and "
+                      "far fields carry the free-stream turbulence, walls are resolved (first "
+                      "point at y+ about 1)")
+            .add(KeySpec::string("model", "none",
+                                 "none (laminar) or a registered model: sst (Menter 2003)"))
+            .add(KeySpec::real("intensity", 1e-3, "-",
+                               "free-stream turbulence intensity sqrt(2k/3) / |U_inf|")
+                     .above(0.0))
+            .add(KeySpec::real("viscosity_ratio", 0.1, "-", "free-stream nu_t / nu").above(0.0))
+            .add(KeySpec::string("convection", "upwind1",
+                                 "convection of the model's equations: upwind1 (first order, "
+                                 "monotone), upwind2 or upwind4 (as [flow] convection)")
+                     .choices({"upwind1", "upwind2", "upwind4"}))
+            .add(KeySpec::reals("freestream_velocity", {}, "m/s",
+                                "U_inf (empty: the velocity of the first inflow or far-field "
+                                "[[flow.boundary]])")));
   r.add(SectionSchema("flow.cavity_check",
                       "Centreline velocities against Ghia, Ghia & Shin (1982), J. Comput. Phys. "
                       "48, 387-411")
@@ -184,7 +205,11 @@ const bool declared = [] {
           .add(KeySpec::real("average_from", 0.0, "s",
                              "start of the window over which means, Strouhal number and lift "
                              "amplitude are taken (0: the second half of the run)")
-                   .range(0.0, 1e30)));
+                   .range(0.0, 1e30))
+          .add(KeySpec::reals("cf_stations", {}, "m",
+                              "x of the stations whose skin friction Cf = tau_w / (rho V^2 / 2) "
+                              "goes to summary.json as cf_at_x_<x> (interpolated along the "
+                              "wall distribution, wall_distribution.csv)")));
   return true;
 }();
 
@@ -280,6 +305,44 @@ FlowCaseSpec read_flow_config(Case& config) {
   if (spec.boundaries.empty()) {
     f.fail("nu", "the case has no [[flow.boundary]] sections");
   }
+  Section tu = config.section("flow.turbulence");
+  spec.turbulence.model = tu.string("model");
+  if (spec.turbulence.model != "none") {
+    if (!TurbulenceRegistry::instance().contains(spec.turbulence.model)) {
+      tu.fail("model",
+              TurbulenceRegistry::instance().unknown_message(spec.turbulence.model) + ", none");
+    }
+    spec.turbulence.intensity = tu.real("intensity");
+    spec.turbulence.viscosity_ratio = tu.real("viscosity_ratio");
+    const std::string tc = tu.string("convection");
+    spec.turbulence.scheme = tc == "upwind1"   ? ConvectionScheme::FirstOrderUpwind
+                             : tc == "upwind2" ? ConvectionScheme::SecondOrderUpwind
+                                               : ConvectionScheme::FourthOrderUpwindBiased;
+    const auto fv = tu.reals("freestream_velocity");
+    if (fv.empty()) {
+      const std::vector<Section> boundaries = config.list("flow.boundary");
+      const Section* from = nullptr;
+      for (const Section& b : boundaries) {
+        const std::string kind = b.string("kind");
+        if (!from && (kind == "inflow" || kind == "farfield")) from = &b;
+      }
+      if (!from) {
+        tu.fail("freestream_velocity",
+                "no [[flow.boundary]] of kind inflow or farfield to take it from: give it");
+      }
+      const auto v = from->reals("velocity");
+      spec.turbulence.freestream = {v[0], v[1], v[2]};
+    } else if (fv.size() != 3) {
+      tu.fail("freestream_velocity", fmt::format("expected 3 components, got {}", fv.size()));
+    } else {
+      spec.turbulence.freestream = {fv[0], fv[1], fv[2]};
+    }
+    if (!(spec.turbulence.freestream.norm() > 0.0)) {
+      tu.fail("freestream_velocity",
+              "the free-stream speed must be positive (it scales the free-stream turbulence)");
+    }
+    spec.turbulence.solver = solver_settings(config.section("flow.turbulence_solver"));
+  }
   Section mo = config.section("flow.motion");
   const auto mv = mo.reals("velocity"), mw = mo.reals("angular_velocity"), mc = mo.reals("centre");
   spec.settings.motion.velocity = {mv[0], mv[1], mv[2]};
@@ -312,6 +375,7 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.forces.reference_velocity = fo.real("reference_velocity");
   spec.forces.reference_length = fo.real("reference_length");
   spec.forces.average_from = fo.real("average_from");
+  spec.forces.cf_stations = fo.reals("cf_stations");
   if (spec.forces.average_from >= spec.t_end)
     fo.fail("average_from", fmt::format("must be before flow.t_end = {} s", spec.t_end));
   if (spec.forces.enabled) {

@@ -11,6 +11,7 @@
 #include "flow/boundary.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/turbulence_model.hpp"
 #include "flow/wall_loads.hpp"
 
 namespace carena {
@@ -35,6 +36,9 @@ struct ForcesSpec {
   double reference_velocity = 1.0;
   double reference_length = 1.0;
   double average_from = 0.0;  ///< start of the window of means and shedding (0: half the run)
+  /// x of the stations whose skin friction goes to summary.json (cf_at_x_<x>), interpolated
+  /// along the wall distribution.
+  std::vector<double> cf_stations;
 };
 
 /// The initial field: a uniform velocity plus an optional Lamb-Oseen vortex about an axis
@@ -60,6 +64,7 @@ struct FlowCaseSpec {
   CavityCheckSpec cavity;
   ForcesSpec forces;
   InitialSpec initial;
+  TurbulenceSpec turbulence;    ///< model "none": laminar
   int checkpoint_interval = 0;  ///< steps between checkpoints (0: none)
   int checkpoint_keep = 3;      ///< how many checkpoints are kept
 };

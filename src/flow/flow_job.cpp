@@ -11,7 +11,9 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/case.hpp"
 #include "core/error.hpp"
@@ -26,6 +28,7 @@
 #include "flow/cavity_check.hpp"
 #include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/turbulence_model.hpp"
 #include "forces/shedding.hpp"
 #include "grid/grid_case.hpp"
 #include "grid/split.hpp"
@@ -64,9 +67,10 @@ class FlowJob : public Job {
       grid_.blocks.push_back(make_box(spec_.box));
     }
     if (spec_.split != std::array<int, 3>{1, 1, 1}) {
-      if (grid_.blocks.size() != 1)
+      if (grid_.blocks.size() != 1) {
         config.section("flow.grid")
             .fail("split", fmt::format("splits one block; the grid has {}", grid_.blocks.size()));
+      }
       try {
         grid_ = grid::split_block(grid_.blocks[0], spec_.split);
       } catch (const Error& e) {
@@ -83,15 +87,17 @@ class FlowJob : public Job {
         int longest = -1;
         for (int d = 0; d < 3; ++d) {
           bool periodic = false;
-          for (const auto& p : b.patches())
+          for (const auto& p : b.patches()) {
             periodic = periodic || (p.kind == grid::BoundaryKind::Periodic &&
                                     grid::face_direction(p.face) == d);
+          }
           if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
         }
-        if (longest < 0)
+        if (longest < 0) {
           throw Error(
               "flow: the block is periodic in every direction; flow.grid.split cannot "
               "cut it for the ranks");
+        }
         std::array<int, 3> parts{1, 1, 1};
         parts[static_cast<std::size_t>(longest)] = group.size;
         grid_ = grid::split_block(b, parts);
@@ -100,6 +106,26 @@ class FlowJob : public Job {
       dist = {MPI_COMM_WORLD, decomposition_.rank_of_block};
     }
     solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings, dist);
+    if (spec_.turbulence.model != "none") {
+      try {
+        turbulence_ = TurbulenceRegistry::instance().create(spec_.turbulence.model, *solver_,
+                                                            spec_.turbulence);
+      } catch (const InputError&) {
+        throw;
+      } catch (const Error& e) {
+        config.section("flow.turbulence").fail("model", e.what());
+      }
+    }
+    if (spec_.forces.enabled) {
+      const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);  // collective
+      for (const double xs : spec_.forces.cf_stations) {
+        if (!station(samples, xs)) {
+          config.section("flow.forces")
+              .fail("cf_stations",
+                    fmt::format("x = {} m lies on none of the chosen walls' first grid line", xs));
+        }
+      }
+    }
   }
 
   void run(RunContext& ctx) override {
@@ -132,17 +158,20 @@ class FlowJob : public Job {
                                              {"pressure iterations", "-"},
                                              {"max velocity change", "m/s"},
                                              {"dt", "s"},
-                                             {"CFL", "-"}},
+                                             {"CFL", "-"},
+                                             {"turbulence residual", "-"}},
           ctx.resume);
       vtk = std::make_unique<io::VtkWriter>(ctx.output, "fields", ctx.resume);
     }
     std::unique_ptr<io::CsvWriter> forces_csv;
     if (spec_.forces.enabled && writer_) {
       std::vector<io::CsvWriter::Column> cols{{"step", "-"}, {"t", "s"}};
-      for (const char* part : {"pressure", "viscous"})
-        for (const char* what : {"F", "M"})
+      for (const char* part : {"pressure", "viscous"}) {
+        for (const char* what : {"F", "M"}) {
           for (const char* axis : {"x", "y", "z"})
             cols.push_back({fmt::format("{}{} {}", what, axis, part), *what == 'F' ? "N" : "N m"});
+        }
+      }
       for (const char* c : {"Cx", "Cy", "Cz"}) cols.push_back({c, "-"});
       forces_csv = std::make_unique<io::CsvWriter>(ctx.output / "forces.csv", cols, ctx.resume);
     }
@@ -166,16 +195,17 @@ class FlowJob : public Job {
         }
       }
       change = solver_->layout().max(change);  // every rank takes the same decisions
-      if (history)
-        history->row({static_cast<double>(r.step), r.time, static_cast<double>(r.outer),
-                      r.momentum_residual, r.continuity_residual,
-                      static_cast<double>(r.momentum_iterations),
-                      static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl});
-      progress.update(r.step, r.time,
-                      {{"mom", r.momentum_residual},
-                       {"div", r.continuity_residual},
-                       {"du", change},
-                       {"CFL", r.cfl}});
+      if (history) {
+        history->row(
+            {static_cast<double>(r.step), r.time, static_cast<double>(r.outer), r.momentum_residual,
+             r.continuity_residual, static_cast<double>(r.momentum_iterations),
+             static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl, r.other_residual});
+      }
+      std::vector<std::pair<std::string, double>> shown{{"mom", r.momentum_residual},
+                                                        {"div", r.continuity_residual}};
+      if (turbulence_) shown.emplace_back("turb", r.other_residual);
+      shown.insert(shown.end(), {{"du", change}, {"CFL", r.cfl}});
+      progress.update(r.step, r.time, shown);
       if (spec_.forces.enabled && r.step % spec_.forces.interval == 0)
         record_forces(forces_csv.get(), r);
       if (spec_.output_interval > 0 && r.step % spec_.output_interval == 0) write_fields(vtk.get());
@@ -204,6 +234,7 @@ class FlowJob : public Job {
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
+    if (turbulence_) turbulence_->report(ctx.summary);  // collective
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);  // collective
       if (writer_) result.report(ctx.summary, ctx.output);
@@ -221,6 +252,7 @@ class FlowJob : public Job {
                         static_cast<int>(f.scheme), f.rhie_chow_dt);
     for (const BoundaryCondition& bc : spec_.boundaries)
       text += fmt::format(" {}:{}", bc.patch, grid::to_string(bc.kind));
+    if (turbulence_) text += " turbulence " + turbulence_->state_text();
     for (const Eigen::Vector3d* v :
          {&f.motion.velocity, &f.motion.angular_velocity, &f.motion.centre})
       text += fmt::format(" {} {} {}", v->x(), v->y(), v->z());
@@ -233,6 +265,7 @@ class FlowJob : public Job {
     const Layout& lay = solver_->layout();
     if (lay.ranks() > 1) ck.set_rank(lay.rank(), lay.ranks());
     solver_->save(ck);
+    if (turbulence_) turbulence_->save(ck);
     ck.put("job/force_t", {history_t_.size()}, history_t_);
     std::vector<double> f;
     for (const Eigen::Vector3d& v : history_f_) f.insert(f.end(), {v.x(), v.y(), v.z()});
@@ -243,24 +276,27 @@ class FlowJob : public Job {
   /// Continues from the newest readable checkpoint: the solver state, the force history, and
   /// the CSV histories cut back to its step (rows written after it belong to the lost part).
   void resume(RunContext& ctx, const fs::path& folder) {
-    if (!fs::is_directory(folder))
+    if (!fs::is_directory(folder)) {
       throw Error(
           fmt::format("--resume: {} has no checkpoints folder ({}); the run that wrote "
                       "it needs [flow.checkpoint] interval > 0",
                       ctx.output.string(), folder.string()));
+    }
     const Layout& lay = solver_->layout();
     auto ck = io::read_latest_checkpoint(folder, lay.rank(), lay.ranks());
     // Several ranks: the smallest of the ranks' newest steps, which each rank then reads (a
     // rank killed while writing has an older newest checkpoint than the others).
     const long mine = ck ? static_cast<long>(ck->step()) : -1;
     const long lowest = lay.min(mine);
-    if (lowest < 0)
+    if (lowest < 0) {
       throw Error(fmt::format("--resume: no usable checkpoint in {}{}", folder.string(),
                               lay.ranks() > 1 ? " for every rank" : ""));
+    }
     if (ck && ck->step() != lowest)
       ck = io::read_checkpoint(folder, lowest, lay.rank(), lay.ranks());
     ck->require_config_hash(state_hash());
     solver_->restore(*ck);
+    if (turbulence_) turbulence_->restore(*ck);
     history_t_ = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
     const auto& f = ck->reals("job/force_f", {history_t_.size(), 3});
     history_f_.clear();
@@ -292,23 +328,32 @@ class FlowJob : public Job {
     fs::rename(tmp, file);
   }
 
-  /// The fields at every point of each block as the grid has it (periodic planes repeated),
-  /// velocity then pressure, for this rank's blocks (by grid block).
-  std::vector<std::array<std::vector<double>, 4>> block_fields() const {
+  /// The per-point fields of the output: velocity, pressure, then the turbulence model's.
+  std::vector<const std::vector<double>*> output_arrays() const {
+    std::vector<const std::vector<double>*> out{&solver_->velocity()[0], &solver_->velocity()[1],
+                                                &solver_->velocity()[2], &solver_->pressure()};
+    if (turbulence_)
+      for (const auto& f : turbulence_->output_fields()) out.push_back(f.values);
+    return out;
+  }
+
+  /// The output fields at every point of each block as the grid has it (periodic planes
+  /// repeated), in output_arrays() order, for this rank's blocks (by grid block).
+  std::vector<std::vector<std::vector<double>>> block_fields() const {
     const auto& lay = solver_->layout();
-    std::vector<std::array<std::vector<double>, 4>> out(grid_.blocks.size());
+    const auto arrays = output_arrays();
+    std::vector<std::vector<std::vector<double>>> out(grid_.blocks.size());
     for (int bi = 0; bi < lay.blocks(); ++bi) {
       const auto gb = static_cast<std::size_t>(lay.grid_block(bi));
       const auto& block = grid_.blocks[gb];
       auto& full = out[gb];
-      for (auto& f : full) f.assign(block.size(), 0.0);
+      full.assign(arrays.size(), std::vector<double>(block.size(), 0.0));
       for (int k = 0; k < block.nk(); ++k) {
         for (int j = 0; j < block.nj(); ++j) {
           for (int i = 0; i < block.ni(); ++i) {
             const auto q = lay.stored(bi, {i, j, k});
             const auto b = block.index(i, j, k);
-            for (std::size_t c = 0; c < 3; ++c) full[c][b] = solver_->velocity()[c][q];
-            full[3][b] = solver_->pressure()[q];
+            for (std::size_t f = 0; f < arrays.size(); ++f) full[f][b] = (*arrays[f])[q];
           }
         }
       }
@@ -320,12 +365,14 @@ class FlowJob : public Job {
   void write_fields(io::VtkWriter* vtk) {
     const auto& lay = solver_->layout();
     auto full = block_fields();
+    const std::size_t count = output_arrays().size();
     if (lay.ranks() > 1) {
       for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
         const int owner = decomposition_.rank_of_block[gb];
         if (owner == 0) continue;
         const auto n = static_cast<int>(grid_.blocks[gb].size());
-        for (std::size_t f = 0; f < 4; ++f) {
+        if (lay.rank() == 0) full[gb].resize(count);
+        for (std::size_t f = 0; f < count; ++f) {
           if (lay.rank() == owner) {
             MPI_Send(full[gb][f].data(), n, MPI_DOUBLE, 0, static_cast<int>(gb), lay.comm());
           } else if (lay.rank() == 0) {
@@ -338,6 +385,9 @@ class FlowJob : public Job {
     }
     if (!vtk) return;
     grid::Grid placed = grid_;  // on a moving grid, the blocks where they are now
+    std::vector<std::string> extra;
+    if (turbulence_)
+      for (const auto& f : turbulence_->output_fields()) extra.push_back(f.name);
     std::vector<io::VtkBlockFields> fields;
     for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
       const auto& block = grid_.blocks[gb];
@@ -349,8 +399,11 @@ class FlowJob : public Job {
           for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
         }
       }
-      fields.push_back({io::VtkField::vector("velocity", full[gb][0], full[gb][1], full[gb][2]),
-                        io::VtkField::scalar("pressure", full[gb][3])});
+      io::VtkBlockFields bf{io::VtkField::vector("velocity", full[gb][0], full[gb][1], full[gb][2]),
+                            io::VtkField::scalar("pressure", full[gb][3])};
+      for (std::size_t f = 0; f < extra.size(); ++f)
+        bf.push_back(io::VtkField::scalar(extra[f], full[gb][4 + f]));
+      fields.push_back(std::move(bf));
     }
     vtk->write(solver_->time(), placed, fields);
   }
@@ -399,10 +452,18 @@ class FlowJob : public Job {
     }
     const double q = force_scale();
     if (q > 0.0) {
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
         ctx.summary.set(fmt::format("mean_C{}", axes[c]), mean[c] / q, "-",
                         "force coefficient, time mean over the averaging window");
+      }
     }
+    if (q > 0.0) {
+      for (int c = 0; c < 3; ++c) {
+        ctx.summary.set(fmt::format("last_C{}", axes[c]), l.force()[c] / q, "-",
+                        "force coefficient, last evaluation (a steady run's result)");
+      }
+    }
+    report_wall_distribution(ctx);
     if (q > 0.0) report_shedding(ctx, q);
     io::Panel panel;
     panel.title = "Force on the walls";
@@ -427,6 +488,70 @@ class FlowJob : public Job {
     std::vector<io::Panel> panels{panel};
     if (from > 0 && from + 1 < history_t_.size()) panels.push_back(std::move(window));
     if (writer_) io::plot_png(ctx.output / "forces.png", panels, "carena flow: wall forces");
+  }
+
+  /// The pressure and skin-friction coefficients along the walls (wall_distribution.csv, a
+  /// plot), and the skin friction at the chosen stations. Collective.
+  void report_wall_distribution(RunContext& ctx) {
+    const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);
+    if (!writer_ || samples.empty()) return;
+    const ForcesSpec& f = spec_.forces;
+    const double q = 0.5 * f.loads.rho * f.reference_velocity * f.reference_velocity;
+    // Cf signed by the shear's x component (positive where the wall is dragged downstream)
+    const auto cf = [q](const WallSample& s) {
+      return std::copysign(s.shear.norm(), s.shear.x()) / q;
+    };
+    io::CsvWriter csv(ctx.output / "wall_distribution.csv", {{"x", "m"},
+                                                             {"y", "m"},
+                                                             {"z", "m"},
+                                                             {"Cp", "-"},
+                                                             {"Cf", "-"},
+                                                             {"tau_x", "Pa"},
+                                                             {"tau_y", "Pa"},
+                                                             {"tau_z", "Pa"}});
+    io::Panel cp_panel, cf_panel;
+    cp_panel.title = "Pressure coefficient";
+    cf_panel.title = "Skin friction coefficient";
+    cp_panel.xlabel = cf_panel.xlabel = "x [m]";
+    cp_panel.ylabel = "Cp";
+    cf_panel.ylabel = "Cf";
+    std::string last;
+    for (const WallSample& s : samples) {
+      csv.row({s.x.x(), s.x.y(), s.x.z(), s.p / q, cf(s), s.shear.x(), s.shear.y(), s.shear.z()});
+      if (s.patch != last) {
+        cp_panel.series.push_back({});
+        cp_panel.series.back().label = s.patch;
+        cf_panel.series.push_back(cp_panel.series.back());
+        last = s.patch;
+      }
+      cp_panel.series.back().x.push_back(s.x.x());
+      cp_panel.series.back().y.push_back(s.p / q);
+      cf_panel.series.back().x.push_back(s.x.x());
+      cf_panel.series.back().y.push_back(cf(s));
+    }
+    io::plot_png(ctx.output / "wall_distribution.png", {cf_panel, cp_panel},
+                 "carena flow: wall distribution");
+    for (const double xs : f.cf_stations) {
+      const auto at = station(samples, xs);  // setup() checked that there is one
+      const WallSample &sa = samples[at->first], &sb = samples[at->first + 1];
+      const double w = at->second;
+      ctx.summary.set(fmt::format("cf_at_x_{}", xs), (1.0 - w) * cf(sa) + w * cf(sb), "-",
+                      fmt::format("skin friction at x = {} m (patch '{}')", xs, sa.patch));
+    }
+  }
+
+  /// The first pair of consecutive samples of a patch that brackets x = xs: the first's index
+  /// and the weight of the second.
+  static std::optional<std::pair<std::size_t, double>> station(
+      const std::vector<WallSample>& samples, double xs) {
+    for (std::size_t m = 0; m + 1 < samples.size(); ++m) {
+      const WallSample &a = samples[m], &b = samples[m + 1];
+      if (a.patch != b.patch) continue;
+      const double lo = std::min(a.x.x(), b.x.x()), hi = std::max(a.x.x(), b.x.x());
+      if (xs < lo || xs > hi || !(hi > lo)) continue;
+      return std::make_pair(m, (xs - a.x.x()) / (b.x.x() - a.x.x()));
+    }
+    return std::nullopt;
   }
 
   /// First sample of the averaging window: from [flow.forces] average_from, or the second half
@@ -473,6 +598,7 @@ class FlowJob : public Job {
   forces::Loads last_loads_;
   grid::Grid grid_;
   std::unique_ptr<FlowSolver> solver_;
+  std::unique_ptr<TurbulenceModel> turbulence_;  ///< its stage refers to the solver: after it
 };
 
 const bool registered =

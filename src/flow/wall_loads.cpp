@@ -1,5 +1,7 @@
 #include "flow/wall_loads.hpp"
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <array>
 
@@ -22,9 +24,10 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
           std::find_if(ps.begin(), ps.end(), [&](const grid::Patch& p) { return p.name == name; });
       if (it == ps.end()) continue;
       found = true;
-      if (it->kind != grid::BoundaryKind::Wall)
+      if (it->kind != grid::BoundaryKind::Wall) {
         throw Error("forces: patch '" + name + "' of block '" + block.name() + "' is a " +
                     grid::to_string(it->kind) + " patch, not a wall");
+      }
     }
     if (!found) {
       throw Error("forces: " +
@@ -39,10 +42,12 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
   const auto& p = solver.pressure();
   // D_j u_c at every stored point.
   std::array<std::array<std::vector<double>, 3>, 3> du;
-  for (int c = 0; c < 3; ++c)
-    for (int j = 0; j < 3; ++j)
+  for (int c = 0; c < 3; ++c) {
+    for (int j = 0; j < 3; ++j) {
       du[static_cast<std::size_t>(c)][static_cast<std::size_t>(j)] =
           geo.difference(u[static_cast<std::size_t>(c)], j);
+    }
+  }
   const double nu = solver.settings().nu;
 
   forces::Loads total;
@@ -76,14 +81,16 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
           const auto q = lay.stored(blk, ijk);
           s.p.push_back(spec.rho * p[q]);
           Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
-          for (int c = 0; c < 3; ++c)
+          for (int c = 0; c < 3; ++c) {
             for (int i = 0; i < 3; ++i) {
               double g = 0.0;
-              for (int j = 0; j < 3; ++j)
+              for (int j = 0; j < 3; ++j) {
                 g += geo.b(j, i)[q] *
                      du[static_cast<std::size_t>(c)][static_cast<std::size_t>(j)][q];
+              }
               grad(c, i) = g / geo.jacobian()[q];
             }
+          }
           s.tau.push_back(spec.rho * nu * (grad + grad.transpose()));
         }
       }
@@ -99,6 +106,94 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
     for (int c = 0; c < 3; ++c) (*v)[c] = lay.sum((*v)[c]);
   total.area = lay.sum(total.area);
   return total;
+}
+
+std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid& grid,
+                                     const WallLoadsSpec& spec) {
+  const Geometry& geo = solver.geometry();
+  const Layout& lay = geo.layout();
+  const auto& u = solver.velocity();
+  std::array<std::array<std::vector<double>, 3>, 3> du;
+  for (std::size_t c = 0; c < 3; ++c)
+    for (int j = 0; j < 3; ++j) du[c][static_cast<std::size_t>(j)] = geo.difference(u[c], j);
+  const double nu = solver.settings().nu;
+  // per block of the grid: this rank's samples, packed as 7 doubles (x, p, shear) with the
+  // patch's index in the block
+  std::vector<double> mine;
+  std::vector<std::string> names;  // patch names by (grid block, patch) index, all ranks alike
+  for (const auto& block : grid.blocks)
+    for (const auto& patch : block.patches()) names.push_back(patch.name);
+  std::vector<std::size_t> first_patch(grid.blocks.size() + 1, 0);
+  for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
+    first_patch[gb + 1] = first_patch[gb] + grid.blocks[gb].patches().size();
+  for (int blk = 0; blk < lay.blocks(); ++blk) {
+    const auto gb = static_cast<std::size_t>(lay.grid_block(blk));
+    const grid::Block& block = grid.blocks[gb];
+    for (std::size_t pi = 0; pi < block.patches().size(); ++pi) {
+      const grid::Patch& patch = block.patches()[pi];
+      if (patch.kind != grid::BoundaryKind::Wall) continue;
+      if (!spec.patches.empty() &&
+          std::find(spec.patches.begin(), spec.patches.end(), patch.name) == spec.patches.end())
+        continue;
+      const int d = grid::face_direction(patch.face);
+      const bool max_face = grid::face_is_max(patch.face);
+      const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
+      const int e1 = patch.end[0] < 0 ? block.dim(t1) : std::min(patch.end[0], block.dim(t1));
+      for (int w = patch.begin[0]; w < e1; ++w) {
+        std::array<int, 3> ijk{};
+        ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
+        ijk[static_cast<std::size_t>(t1)] = w;
+        ijk[static_cast<std::size_t>(t2)] = patch.begin[1];
+        const auto q = lay.stored(blk, ijk);
+        Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
+        for (std::size_t c = 0; c < 3; ++c) {
+          for (int i = 0; i < 3; ++i) {
+            double g = 0.0;
+            for (int j = 0; j < 3; ++j) g += geo.b(j, i)[q] * du[c][static_cast<std::size_t>(j)][q];
+            grad(static_cast<int>(c), i) = g / geo.jacobian()[q];
+          }
+        }
+        const Eigen::Matrix3d tau = spec.rho * nu * (grad + grad.transpose());
+        // the wall normal into the fluid (its sign does not matter for the tangential part
+        // of tau n, which is the same for n and -n up to the sign; it is taken into the fluid)
+        Eigen::Vector3d n(geo.b(d, 0)[q], geo.b(d, 1)[q], geo.b(d, 2)[q]);
+        n.normalize();
+        if (max_face) n = -n;
+        const Eigen::Vector3d traction = tau * n;  // on the wall, from the fluid side
+        const Eigen::Vector3d shear = traction - traction.dot(n) * n;
+        const Eigen::Vector3d x = solver.moved(block.point(ijk[0], ijk[1], ijk[2]));
+        mine.insert(mine.end(), {static_cast<double>(first_patch[gb] + pi), x.x(), x.y(), x.z(),
+                                 spec.rho * solver.pressure()[q], shear.x(), shear.y(), shear.z()});
+      }
+    }
+  }
+  std::vector<double> all = mine;
+  if (lay.ranks() > 1) {
+    const int count = static_cast<int>(mine.size());
+    std::vector<int> counts(static_cast<std::size_t>(lay.ranks())), offsets(counts.size(), 0);
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, lay.comm());
+    for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(static_cast<std::size_t>(offsets.back()) + static_cast<std::size_t>(counts.back()));
+    MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                   MPI_DOUBLE, lay.comm());
+  }
+  std::vector<std::pair<std::size_t, WallSample>> indexed;
+  for (std::size_t m = 0; m + 8 <= all.size(); m += 8) {
+    WallSample ws;
+    const auto index = static_cast<std::size_t>(all[m]);
+    ws.patch = names[index];
+    ws.x = {all[m + 1], all[m + 2], all[m + 3]};
+    ws.p = all[m + 4];
+    ws.shear = {all[m + 5], all[m + 6], all[m + 7]};
+    indexed.emplace_back(index, std::move(ws));
+  }
+  // in the grid's block order (the ranks hold the blocks in any order)
+  std::stable_sort(indexed.begin(), indexed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<WallSample> out;
+  out.reserve(indexed.size());
+  for (auto& [index, ws] : indexed) out.push_back(std::move(ws));
+  return out;
 }
 
 }  // namespace carena::flow

@@ -33,4 +33,20 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
                          const WallLoadsSpec& spec);
 
+/// The surface distribution at one wall point: position, pressure and the wall shear stress
+/// (the tangential part of the viscous traction of the fluid on the wall).
+struct WallSample {
+  std::string patch;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double p = 0.0;                                   ///< rho p [Pa]
+  Eigen::Vector3d shear = Eigen::Vector3d::Zero();  ///< [Pa]
+};
+
+/// The samples along each chosen wall patch's first grid line: its points in the first
+/// tangential direction at the first index of the second (the span's first plane of a
+/// one-cell-thick grid), in index order. Collective: every rank gets every patch's samples,
+/// in the order of the grid's blocks.
+std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid& grid,
+                                     const WallLoadsSpec& spec);
+
 }  // namespace carena::flow

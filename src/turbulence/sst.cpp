@@ -1,10 +1,13 @@
 #include "turbulence/sst.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/summary.hpp"
 
 namespace carena::turbulence {
 
@@ -199,7 +202,8 @@ void SstModel::solve() {
   step.bdf = in.bdf;
   step.time = in.time;
   step.contravariant = in.contravariant;
-  step.scheme = in.scheme;
+  step.scheme = settings_.scheme;
+  step.positive = true;
   // the two equations with the same closure terms, then the eddy viscosity from both
   step.diffusivity = &gamma_k_;
   step.production = &pk_;
@@ -234,5 +238,72 @@ void SstModel::solve() {
   evaluate();
   flow_.set_eddy_viscosity(nu_t_);
 }
+
+std::vector<flow::TurbulenceModel::Field> SstModel::output_fields() const {
+  return {{"k", &k_->value()},
+          {"omega", &w_->value()},
+          {"nu_t", &nu_t_},
+          {"wall_distance", &distance_.distance()},
+          {"F1", &f1_}};
+}
+
+void SstModel::save(io::Checkpoint& ck) const {
+  const std::size_t n = flow_.layout().size();
+  ck.put("turbulence/k", {n}, k_->value());
+  ck.put("turbulence/k_previous", {n}, k_->previous());
+  ck.put("turbulence/omega", {n}, w_->value());
+  ck.put("turbulence/omega_previous", {n}, w_->previous());
+}
+
+void SstModel::restore(const io::Checkpoint& ck) {
+  const std::size_t n = flow_.layout().size();
+  k_->value() = ck.reals("turbulence/k", {n});
+  k_->previous() = ck.reals("turbulence/k_previous", {n});
+  w_->value() = ck.reals("turbulence/omega", {n});
+  w_->previous() = ck.reals("turbulence/omega_previous", {n});
+  last_step_ = -1;  // the next solve starts a step
+  evaluate();
+  flow_.set_eddy_viscosity(nu_t_);
+}
+
+std::string SstModel::state_text() const {
+  const SstConstants& c = settings_.constants;
+  return fmt::format(
+      "sst a1 {} beta* {} kappa {} set1 {} {} {} {} set2 {} {} {} {} Tu {} ratio {} U {} {} {} "
+      "scheme {}",
+      c.a1, c.beta_star, c.kappa, c.alpha1, c.beta1, c.sigma_k1, c.sigma_w1, c.alpha2, c.beta2,
+      c.sigma_k2, c.sigma_w2, settings_.intensity, settings_.viscosity_ratio,
+      settings_.freestream.x(), settings_.freestream.y(), settings_.freestream.z(),
+      static_cast<int>(settings_.scheme));
+}
+
+void SstModel::report(Summary& summary) const {
+  const flow::Layout& lay = flow_.layout();
+  double ratio = 0.0;
+  for (std::size_t q = 0; q < lay.size(); ++q)
+    if (lay.owned(q)) ratio = std::max(ratio, nu_t_[q] / flow_.settings().nu);
+  ratio = lay.max(ratio);
+  summary.set("freestream_k", k_inf_, "m^2/s^2", "SST: free-stream k, 1.5 (Tu U)^2");
+  summary.set("freestream_omega", w_inf_, "1/s", "SST: free-stream omega, k / (nu ratio)");
+  summary.set("max_eddy_viscosity_ratio", ratio, "-", "SST: the largest nu_t / nu at the end");
+  summary.set("clipped_points", static_cast<double>(clipped_), "-",
+              "SST: points whose k or omega the last solve left below its floor");
+}
+
+namespace {
+
+const bool registered = flow::TurbulenceRegistry::instance().add(
+    "sst", "Menter SST k-omega, 2003 form (docs/turbulence.md)",
+    [](flow::FlowSolver& flow, const flow::TurbulenceSpec& spec) {
+      SstSettings s;
+      s.intensity = spec.intensity;
+      s.viscosity_ratio = spec.viscosity_ratio;
+      s.freestream = spec.freestream;
+      s.solver = spec.solver;
+      s.scheme = spec.scheme;
+      return std::make_unique<SstModel>(flow, std::move(s));
+    });
+
+}  // namespace
 
 }  // namespace carena::turbulence

@@ -24,6 +24,7 @@
 
 #include "flow/flow_solver.hpp"
 #include "flow/scalar_transport.hpp"
+#include "flow/turbulence_model.hpp"
 #include "turbulence/wall_distance.hpp"
 
 namespace carena::turbulence {
@@ -58,9 +59,14 @@ struct SstSettings {
   double viscosity_ratio = 0.1;  ///< free-stream nu_t / nu
   Eigen::Vector3d freestream = Eigen::Vector3d::UnitX();  ///< U_inf [m/s]
   flow::LinearSolverSettings solver;                      ///< for both equations
+  /// Convection of k and omega: first-order upwind by default (monotone: omega falls by
+  /// orders of magnitude within the first cells off a wall, where the second-order upwind
+  /// stencil undershoots to negative values; CFL3D also advects its turbulence equations at
+  /// first order by default).
+  flow::ConvectionScheme scheme = flow::ConvectionScheme::FirstOrderUpwind;
 };
 
-class SstModel {
+class SstModel : public flow::TurbulenceModel {
  public:
   /// The closure at one point (the unit of the model's algebra, tested on its own).
   static SstTerms closure(const SstConstants& c, const SstPoint& p);
@@ -84,6 +90,15 @@ class SstModel {
   const WallDistance& wall_distance() const { return distance_; }
   /// Points (owned, over all ranks) whose k or omega the last solve left below its floor.
   long clipped() const { return clipped_; }
+  /// k, omega, nu_t, the wall distance and F1.
+  std::vector<Field> output_fields() const override;
+  /// k and omega at the last two time levels ("turbulence/k", "turbulence/k_previous", ...).
+  void save(io::Checkpoint& checkpoint) const override;
+  void restore(const io::Checkpoint& checkpoint) override;
+  std::string state_text() const override;
+  /// Free-stream k and omega, the largest nu_t / nu, the clipped points of the last solve.
+  void report(Summary& summary) const override;
+
   /// Sets k and omega everywhere (e.g. an analytic start), and the eddy viscosity from them;
   /// carena::Error naming the point where k < 0 or omega <= 0.
   void set(const flow::ScalarFunction& k, const flow::ScalarFunction& omega);

@@ -1,7 +1,9 @@
 // Checkpoint and restart of the flow job end to end, through the `carena` executable: a run
 // killed by SIGKILL at a random moment and continued with `carena run --resume` reproduces the
 // uninterrupted run bit for bit (final fields and force history), with every step exactly once
-// in residuals.csv. Case: tests/flow/cases/restart_cavity.toml (checkpoint every 5 steps).
+// in residuals.csv. Cases: tests/flow/cases/restart_cavity.toml (laminar) and
+// restart_plate_sst.toml (Menter SST: k and omega with their time levels), each with a checkpoint
+// every 5 steps.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -25,6 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kCase = std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_cavity.toml";
+const std::string kTurbulentCase =
+    std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_plate_sst.toml";
 
 pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
@@ -49,8 +53,9 @@ int wait_for(pid_t pid) {
   return status;
 }
 
-std::vector<std::string> run_args(const fs::path& out, bool resume) {
-  std::vector<std::string> a{CARENA_EXECUTABLE, "run", kCase, "--output", out.string()};
+std::vector<std::string> run_args(const fs::path& out, bool resume,
+                                  const std::string& file = kCase) {
+  std::vector<std::string> a{CARENA_EXECUTABLE, "run", file, "--output", out.string()};
   a.push_back(resume ? "--resume" : "--overwrite");
   return a;
 }
@@ -65,21 +70,25 @@ std::vector<long> steps_in(const fs::path& csv) {
   return steps;
 }
 
-TEST(FlowRestart, SigkilledRunResumesToTheUninterruptedResultBitForBit) {
-  const fs::path root = fs::path(CARENA_BINARY_DIR) / "test-output" / "flow-restart";
+/// Runs `file` whole, then three times killed at a random moment after its first checkpoint and
+/// resumed; every resumed run must end with the whole run's checkpoint, bit for bit.
+void expect_resume_reproduces(const std::string& file, const std::string& tag,
+                              const std::vector<std::string>& required = {}) {
+  const fs::path root = fs::path(CARENA_BINARY_DIR) / "test-output" / "flow-restart" / tag;
   fs::remove_all(root);
   const fs::path whole = root / "whole", broken = root / "broken";
-  ASSERT_EQ(wait_for(spawn(run_args(whole, false))), 0);
+  ASSERT_EQ(wait_for(spawn(run_args(whole, false, file))), 0);
   const auto reference = io::read_latest_checkpoint(whole / "checkpoints");
   ASSERT_TRUE(reference);
   ASSERT_EQ(reference->step(), 120);
+  for (const std::string& name : required) EXPECT_TRUE(reference->contains(name)) << name;
 
   std::mt19937 rng(20261213);
   int killed_mid_run = 0;
   for (int round = 0; round < 3; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     fs::remove_all(broken);
-    const pid_t child = spawn(run_args(broken, false));
+    const pid_t child = spawn(run_args(broken, false, file));
     // Kill once a checkpoint exists, at a random moment after it (the run takes about 1-3 s).
     const auto start = std::chrono::steady_clock::now();
     while (!fs::exists(broken / "checkpoints" / "latest") &&
@@ -90,7 +99,7 @@ TEST(FlowRestart, SigkilledRunResumesToTheUninterruptedResultBitForBit) {
     ::kill(child, SIGKILL);
     const int status = wait_for(child);
     if (WIFSIGNALED(status)) ++killed_mid_run;
-    ASSERT_EQ(wait_for(spawn(run_args(broken, true))), 0) << "the resumed run failed";
+    ASSERT_EQ(wait_for(spawn(run_args(broken, true, file))), 0) << "the resumed run failed";
     const auto resumed = io::read_latest_checkpoint(broken / "checkpoints");
     ASSERT_TRUE(resumed);
     EXPECT_EQ(resumed->step(), 120);
@@ -111,6 +120,16 @@ TEST(FlowRestart, SigkilledRunResumesToTheUninterruptedResultBitForBit) {
     EXPECT_EQ(steps_in(broken / "forces.csv"), steps_in(whole / "forces.csv"));
   }
   EXPECT_GE(killed_mid_run, 1) << "no kill landed before the run ended: nothing was tested";
+}
+
+TEST(FlowRestart, SigkilledRunResumesToTheUninterruptedResultBitForBit) {
+  expect_resume_reproduces(kCase, "cavity");
+}
+
+TEST(FlowRestart, SigkilledTurbulentRunResumesBitForBit) {
+  expect_resume_reproduces(
+      kTurbulentCase, "plate_sst",
+      {"turbulence/k", "turbulence/k_previous", "turbulence/omega", "turbulence/omega_previous"});
 }
 
 TEST(FlowRestart, ResumeWithoutCheckpointsIsAClearError) {

@@ -156,6 +156,21 @@ TEST(WallLoadsTest, PlaneCouetteShearIsExactOnEveryPairOfFaces) {
     // plate's shear acts at height h above it: M = h e_d x F_t e_t = h F_t e_o.
     EXPECT_LT(lb.moment().norm(), 1e-9 * scale);
     EXPECT_NEAR(lt.moment()[o], h * lt.force()[t], 1e-9 * scale);
+    // The distribution: at every point of each wall's first grid line the shear is tau along
+    // t (the drag of the fluid on the wall, +t on the bottom, -t on the top) and p = p0.
+    for (const auto& [name, sign] : {std::pair{"bottom", 1.0}, std::pair{"top", -1.0}}) {
+      const auto samples =
+          wall_samples(solver, grid::single_block_grid(block), {{name}, centre, kRho});
+      const int t1 = d == 0 ? 1 : 0;
+      ASSERT_EQ(samples.size(), static_cast<std::size_t>(block.dim(t1)));
+      for (const WallSample& w : samples) {
+        EXPECT_EQ(w.patch, name);
+        Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+        expected[t] = sign * tau;
+        EXPECT_LT((w.shear - expected).norm(), 1e-10 * tau);
+        EXPECT_NEAR(w.p, kRho * p0, 1e-12);
+      }
+    }
   }
 }
 
