@@ -7,3 +7,8 @@ if(CARENA_SANITIZE)
 endif()
 carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp test_sst.cpp
   PARTS core grid parallel io forces flow overset turbulence ENVIRONMENT ${_turbulence_env})
+
+# The NASA TMR flat plate end to end (cases/flatplate_sst.toml); the full form runs three grids
+# (about 6 minutes on one core).
+carena_add_gtest(test_flatplate LABELS validation SOURCES test_flatplate.cpp TIMEOUT 3600
+  ENVIRONMENT ${_turbulence_env})
