@@ -25,12 +25,17 @@ panels = spec["panels"]
 fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
 for ax, p in zip(axes[:, 0], panels):
     for s in p["series"]:
-        ax.plot(s["x"], s["y"], s["style"], label=s["label"] or None, lw=1.4, ms=4)
+        if s.get("c"):
+            sc = ax.scatter(s["x"], s["y"], c=s["c"], s=s.get("size", 4), cmap="viridis",
+                            vmin=s.get("cmin"), vmax=s.get("cmax"), linewidths=0)
+            fig.colorbar(sc, ax=ax, label=s["label"])
+        else:
+            ax.plot(s["x"], s["y"], s["style"], label=s["label"] or None, lw=1.4, ms=4)
     ax.set_title(p["title"]); ax.set_xlabel(p["xlabel"]); ax.set_ylabel(p["ylabel"])
     ax.grid(True, alpha=0.3)
     if p["equal"]: ax.set_aspect("equal", adjustable="datalim")
     if p["invert_y"]: ax.invert_yaxis()
-    if any(s["label"] for s in p["series"]): ax.legend(fontsize=8)
+    if any(s["label"] and not s.get("c") for s in p["series"]): ax.legend(fontsize=8)
 if spec["title"]: fig.suptitle(spec["title"])
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=110)
@@ -56,9 +61,15 @@ std::string to_json(const std::vector<Panel>& panels, const std::string& title) 
         panel.equal_axes ? "true" : "false", panel.invert_y ? "true" : "false");
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
       const Series& series = panel.series[s];
-      out += fmt::format("{}{{\"label\": {}, \"style\": {}, \"x\": {}, \"y\": {}}}", s ? "," : "",
+      std::string colour;
+      if (!series.colour.empty()) {
+        colour =
+            fmt::format(", \"c\": {}, \"cmin\": {:.9g}, \"cmax\": {:.9g}", numbers(series.colour),
+                        series.colour_range[0], series.colour_range[1]);
+      }
+      out += fmt::format("{}{{\"label\": {}, \"style\": {}, \"x\": {}, \"y\": {}{}}}", s ? "," : "",
                          json_quote(series.label), json_quote(series.style), numbers(series.x),
-                         numbers(series.y));
+                         numbers(series.y), colour);
     }
     out += "]}";
   }

@@ -3,6 +3,7 @@
 // skipped with a warning and the data file stays, so nothing of the run is lost.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@ struct Series {
   std::vector<double> x;
   std::vector<double> y;
   std::string style = "-";  ///< matplotlib format string: "-", "--", "o", "k-", ...
+  /// A value per point: drawn as coloured dots (a map of a field over scattered points) with a
+  /// colour bar named by the label, over colour_range.
+  std::vector<double> colour{};
+  std::array<double, 2> colour_range{0.0, 1.0};
 };
 
 struct Panel {

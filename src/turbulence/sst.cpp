@@ -15,6 +15,8 @@ SstTerms SstModel::closure(const SstConstants& c, const SstPoint& p) {
   SstTerms t;
   const Eigen::Matrix3d s = 0.5 * (p.grad_u + p.grad_u.transpose());
   t.strain = std::sqrt(2.0 * s.cwiseProduct(s).sum());
+  const Eigen::Matrix3d spin = 0.5 * (p.grad_u - p.grad_u.transpose());
+  t.vorticity = std::sqrt(2.0 * spin.cwiseProduct(spin).sum());
   const double k = std::max(p.k, 0.0), w = p.omega, d = p.wall_distance;
   const double gkgw = p.grad_k.dot(p.grad_omega);
   if (!(d > 0.0)) {  // on the wall: the inner layer
@@ -138,6 +140,8 @@ void SstModel::set(const flow::ScalarFunction& k, const flow::ScalarFunction& om
   flow_.set_eddy_viscosity(nu_t_);
 }
 
+void SstModel::modify(std::size_t, const SstPoint&, SstTerms&) {}
+
 void SstModel::evaluate() {
   const flow::Geometry& geo = flow_.geometry();
   const flow::Layout& lay = flow_.layout();
@@ -166,7 +170,8 @@ void SstModel::evaluate() {
     for (std::size_t i = 0; i < 3; ++i) p.grad_u.row(static_cast<int>(i)) = grad(i).transpose();
     p.grad_k = grad(3);
     p.grad_omega = grad(4);
-    const SstTerms t = closure(settings_.constants, p);
+    SstTerms t = closure(settings_.constants, p);
+    modify(q, p, t);
     nu_t_[q] = t.nu_t;
     f1_[q] = t.f1;
     gamma_k_[q] = nu + t.sigma_k * t.nu_t;

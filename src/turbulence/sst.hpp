@@ -46,6 +46,7 @@ struct SstPoint {
 /// The closure's values at one point.
 struct SstTerms {
   double f1 = 0.0, f2 = 0.0, strain = 0.0, nu_t = 0.0;
+  double vorticity = 0.0;      ///< Omega = sqrt(2 W_ij W_ij)
   double k_production = 0.0;   ///< P~k
   double k_destruction = 0.0;  ///< rate: beta* omega
   double w_production = 0.0;   ///< alpha S^2 plus the cross diffusion where positive
@@ -87,6 +88,8 @@ class SstModel : public flow::TurbulenceModel {
   const std::vector<double>& omega() const { return w_->value(); }
   const std::vector<double>& eddy_viscosity() const { return nu_t_; }
   const std::vector<double>& f1() const { return f1_; }
+  /// The rate of k's destruction term per point (beta* omega in SST; DDES changes it).
+  const std::vector<double>& k_destruction() const { return dk_; }
   const WallDistance& wall_distance() const { return distance_; }
   /// Points (owned, over all ranks) whose k or omega the last solve left below its floor.
   long clipped() const { return clipped_; }
@@ -102,6 +105,14 @@ class SstModel : public flow::TurbulenceModel {
   /// Sets k and omega everywhere (e.g. an analytic start), and the eddy viscosity from them;
   /// carena::Error naming the point where k < 0 or omega <= 0.
   void set(const flow::ScalarFunction& k, const flow::ScalarFunction& omega);
+
+ protected:
+  /// A subclass's change to the closure at stored point q (DDES: the destruction of k), called
+  /// by every evaluation after closure(); SST leaves the terms as they are.
+  virtual void modify(std::size_t q, const SstPoint& point, SstTerms& terms);
+  const SstSettings& settings() const { return settings_; }
+  flow::FlowSolver& flow() { return flow_; }
+  const flow::FlowSolver& flow() const { return flow_; }
 
  private:
   /// One outer iteration: closure terms from the latest velocity, the k and omega solves,

@@ -122,9 +122,10 @@ TEST(SstModel, DecayingTurbulenceFollowsTheExactSolution) {
   const std::vector<double> dts{0.1, 0.05, 0.025};
   for (double dt : dts) {
     grid::Block b("box", 5, 5, 5);
-    for (int k = 0; k < 5; ++k)
+    for (int k = 0; k < 5; ++k) {
       for (int j = 0; j < 5; ++j)
         for (int i = 0; i < 5; ++i) b.set_point(i, j, k, Eigen::Vector3d(i, j, k) * 0.25);
+    }
     for (int f = 0; f < 6; ++f)
       b.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
     flow::FlowSettings fs;
