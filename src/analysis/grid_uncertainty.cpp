@@ -33,7 +33,7 @@ GridUncertainty grid_uncertainty(double s1, double s2, double s3, double r, doub
   GridUncertainty u;
   u.corrected = s1;
   const double e21 = s2 - s1, e32 = s3 - s2;
-  if (e21 == 0.0 && e32 == 0.0) {
+  if (e21 == 0.0) {  // the fine pair agrees exactly (R_G = 0): nothing left to estimate
     u.convergence = GridConvergence::Converged;
     return u;
   }

@@ -13,7 +13,8 @@
 //            |1 - C_G| |delta*_RE|  (the uncertainty of the corrected S_C = S1 - delta*_RE)
 //   -1 < R_G < 0 (oscillatory): U_G = (max S - min S) / 2
 //   otherwise (divergent): no uncertainty can be estimated.
-// Validation: E = D - S, U_V^2 = U_D^2 + U_G^2; validated at the level U_V when |E| < U_V.
+// Validation: E = D - S, U_V^2 = U_D^2 + U_SN^2 (U_SN the simulation's numerical uncertainty,
+// U_G where the grid dominates it); validated at the level U_V when |E| < U_V.
 #pragma once
 
 #include <cmath>
@@ -39,8 +40,8 @@ struct GridUncertainty {
 
 /// The study of fine, medium and coarse solutions at refinement ratio r (> 1) against the
 /// scheme's theoretical order p_th. Throws carena::Error for r <= 1, p_th <= 0 or a non-finite
-/// solution. Solutions that agree exactly (eps21 = eps32 = 0) are Converged with U_G = 0;
-/// eps32 = 0 alone is Divergent.
+/// solution. A fine pair that agrees exactly (eps21 = 0, R_G = 0) is Converged with U_G = 0;
+/// eps32 = 0 with eps21 != 0 is Divergent.
 GridUncertainty grid_uncertainty(double fine, double medium, double coarse, double ratio,
                                  double theoretical_order);
 

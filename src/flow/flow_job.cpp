@@ -116,6 +116,12 @@ class FlowJob : public Job {
         config.section("flow.turbulence").fail("model", e.what());
       }
     }
+    if (!spec_.forces.enabled && !spec_.forces.cf_stations.empty()) {
+      config.section("flow.forces")
+          .fail("cf_stations",
+                "needs [flow.forces] enabled = true (the stations' skin friction "
+                "comes from the wall distribution)");
+    }
     if (spec_.forces.enabled) {
       const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);  // collective
       for (const double xs : spec_.forces.cf_stations) {
@@ -532,7 +538,14 @@ class FlowJob : public Job {
     io::plot_png(ctx.output / "wall_distribution.png", {cf_panel, cp_panel},
                  "carena flow: wall distribution");
     for (const double xs : f.cf_stations) {
-      const auto at = station(samples, xs);  // setup() checked that there is one
+      const auto at = station(samples, xs);  // setup() checked the grid as built
+      if (!at) {                             // a moving grid has carried the wall away from it
+        log().warn(
+            "forces: x = {} m lies on none of the chosen walls' first grid line now; its "
+            "skin friction is not reported",
+            xs);
+        continue;
+      }
       const WallSample &sa = samples[at->first], &sb = samples[at->first + 1];
       const double w = at->second;
       ctx.summary.set(fmt::format("cf_at_x_{}", xs), (1.0 - w) * cf(sa) + w * cf(sb), "-",

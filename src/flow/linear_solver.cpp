@@ -2,6 +2,7 @@
 
 #include <petscksp.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,8 +20,9 @@ namespace {
 /// from a good iterate whose residual is nonetheless above 1e4 |b|, and PETSc would call that
 /// diverged before the first iteration. The relative tolerance stays relative to |b|.
 struct Convergence {
-  void* fallback = nullptr;  ///< KSPConvergedDefault's context
-  PetscReal start = 0.0;     ///< residual norm at iteration 0
+  void* fallback = nullptr;  ///< KSPConvergedDefault's context (with the options it was given)
+  PetscErrorCode (*destroy_fallback)(void*) = nullptr;
+  PetscReal start = 0.0;  ///< residual norm at iteration 0
 };
 
 PetscErrorCode converged(KSP ksp, PetscInt n, PetscReal rnorm, KSPConvergedReason* reason,
@@ -40,7 +42,7 @@ PetscErrorCode converged(KSP ksp, PetscInt n, PetscReal rnorm, KSPConvergedReaso
 
 PetscErrorCode destroy_convergence(void* ctx) {
   auto* c = static_cast<Convergence*>(ctx);
-  const PetscErrorCode ierr = KSPConvergedDefaultDestroy(c->fallback);
+  const PetscErrorCode ierr = c->destroy_fallback ? c->destroy_fallback(c->fallback) : 0;
   delete c;
   return ierr;
 }
@@ -151,10 +153,24 @@ void LinearSolver::set_matrix(const SparseRows& m) {
       }
     }
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
-    auto* test = new Convergence;
-    petsc_check(KSPConvergedDefaultCreate(&test->fallback), "KSPConvergedDefaultCreate");
-    petsc_check(KSPSetConvergenceTest(s.ksp, converged, test, destroy_convergence),
-                "KSPSetConvergenceTest");
+    // Wrap the test the options left (PETSc's default, with any -..._ksp_converged_* options
+    // it took); a test the options replaced stays as it is.
+    PetscErrorCode (*test)(KSP, PetscInt, PetscReal, KSPConvergedReason*, void*) = nullptr;
+    void* test_ctx = nullptr;
+    PetscErrorCode (*test_destroy)(void*) = nullptr;
+    petsc_check(KSPGetAndClearConvergenceTest(s.ksp, &test, &test_ctx, &test_destroy),
+                "KSPGetAndClearConvergenceTest");
+    if (test == KSPConvergedDefault) {
+      auto wrapped = std::make_unique<Convergence>();
+      wrapped->fallback = test_ctx;
+      wrapped->destroy_fallback = test_destroy;
+      petsc_check(KSPSetConvergenceTest(s.ksp, converged, wrapped.get(), destroy_convergence),
+                  "KSPSetConvergenceTest");
+      static_cast<void>(wrapped.release());  // the KSP owns it now (destroy_convergence)
+    } else {
+      petsc_check(KSPSetConvergenceTest(s.ksp, test, test_ctx, test_destroy),
+                  "KSPSetConvergenceTest");
+    }
     for (const auto& option : set_here) {
       petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
     }

@@ -117,8 +117,8 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
   for (std::size_t c = 0; c < 3; ++c)
     for (int j = 0; j < 3; ++j) du[c][static_cast<std::size_t>(j)] = geo.difference(u[c], j);
   const double nu = solver.settings().nu;
-  // per block of the grid: this rank's samples, packed as 7 doubles (x, p, shear) with the
-  // patch's index in the block
+  // this rank's samples, packed as 8 doubles: the patch's index over the grid's blocks, x (3),
+  // p and the shear (3)
   std::vector<double> mine;
   std::vector<std::string> names;  // patch names by (grid block, patch) index, all ranks alike
   for (const auto& block : grid.blocks)

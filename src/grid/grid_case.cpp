@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "core/case.hpp"
 #include "core/error.hpp"
 #include "core/schema.hpp"
@@ -301,6 +303,14 @@ Block make_plate(const Section& s) {
       s.fail(key, fmt::format("{} cells do not coarsen to level {}: they must divide by {} and "
                               "leave at least 2",
                               cells, p.level, stride));
+    }
+  }
+  const Stretching le{StretchKind::Tanh, StretchSide::Start, p.first_x};
+  for (const auto& [n, length] : {std::pair{p.ni_upstream, p.upstream}, {p.ni_plate, p.length}}) {
+    try {
+      distribution(n, length, le);
+    } catch (const Error& e) {
+      s.fail("first_x", e.what());
     }
   }
   return guarded(s, "first_y", [&] { return generate_plate(p); });

@@ -26,7 +26,8 @@ DdesTerms DdesModel::blend(const SstConstants& c, const DdesConstants& d, const 
   out.f_d = 1.0 - std::tanh(std::pow(d.c_d1 * out.r_d, d.c_d2));
   out.l_ddes = out.l_rans - out.f_d * std::max(0.0, out.l_rans - out.l_les);
   // sqrt(k^3) / l_DDES as a rate on k; where l_DDES = l_RANS it is SST's beta* omega exactly
-  out.k_destruction = out.l_ddes < out.l_rans ? std::sqrt(k) / out.l_ddes : t.k_destruction;
+  out.k_destruction =
+      out.l_ddes < out.l_rans && out.l_ddes > 0.0 ? std::sqrt(k) / out.l_ddes : t.k_destruction;
   return out;
 }
 
@@ -49,6 +50,8 @@ DdesModel::DdesModel(flow::FlowSolver& flow, SstSettings settings, DdesConstants
     h_max_[q] = h;
   }
   lay.exchange(h_max_);
+  evaluate();  // the base's evaluation ran before h_max existed: DDES's terms from the start
+  this->flow().set_eddy_viscosity(eddy_viscosity());
 }
 
 void DdesModel::modify(std::size_t q, const SstPoint& point, SstTerms& terms) {

@@ -111,6 +111,8 @@ class SstModel : public flow::TurbulenceModel {
   /// by every evaluation after closure(); SST leaves the terms as they are.
   virtual void modify(std::size_t q, const SstPoint& point, SstTerms& terms);
   const SstSettings& settings() const { return settings_; }
+  /// F1, F2, nu_t and the source terms at every point from the current fields.
+  void evaluate();
   flow::FlowSolver& flow() { return flow_; }
   const flow::FlowSolver& flow() const { return flow_; }
 
@@ -118,8 +120,6 @@ class SstModel : public flow::TurbulenceModel {
   /// One outer iteration: closure terms from the latest velocity, the k and omega solves,
   /// the eddy viscosity.
   void solve();
-  /// F1, F2, nu_t and the source terms at every point from the current fields.
-  void evaluate();
   void update_wall_omega();
   /// The start residual of an equation's last solve relative to the step's first (`first`,
   /// set at a step's first outer iteration), for the flow's convergence test.

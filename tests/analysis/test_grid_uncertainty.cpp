@@ -64,6 +64,7 @@ TEST(GridUncertainty, OscillatoryAndDivergentStudies) {
   EXPECT_EQ(same.convergence, GridConvergence::Converged);
   EXPECT_EQ(same.uncertainty, 0.0);
   EXPECT_EQ(grid_uncertainty(1.0, 1.1, 1.1, 2.0, 2.0).convergence, GridConvergence::Divergent);
+  EXPECT_EQ(grid_uncertainty(1.0, 1.0, 1.1, 2.0, 2.0).convergence, GridConvergence::Converged);
 }
 
 TEST(GridUncertainty, RejectsMeaninglessInput) {

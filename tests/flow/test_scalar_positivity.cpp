@@ -92,5 +92,47 @@ TEST(ScalarPositivity, ConvergesToThePlainSolutionWhereThatIsPositive) {
   EXPECT_NEAR(centre(s, step(s, 4.0, true, 80)), 2.0 / 3.0, 1e-6);
 }
 
+// A zero-gradient boundary (imax) behind a steep rise inward: phi = 0.1 at the point next to it
+// and 1 beyond. The second-order extrapolation (4 phi1 - phi2) / 3 = -0.2 would be negative;
+// the positive form takes phi0 = phi1 there.
+TEST(ScalarPositivity, ZeroGradientExtrapolatesAtFirstOrderWhereSecondWouldBeNegative) {
+  const Square s;
+  for (const bool positive : {false, true}) {
+    std::vector<ScalarBoundary> bc;
+    for (const char* name : {"imin", "jmin", "jmax"}) {
+      ScalarBoundary b;
+      b.patch = name;
+      b.value = [](const Eigen::Vector3d& x, double) { return x.x() > 0.8 ? 0.1 : 1.0; };
+      bc.push_back(b);
+    }
+    ScalarBoundary out;
+    out.patch = "imax";
+    out.kind = ScalarBoundary::Kind::ZeroGradient;
+    bc.push_back(out);
+    LinearSolverSettings ls;
+    ls.rtol = 1e-13;
+    ScalarTransport phi("phi", s.geo, s.bcs, bc, ls);
+    phi.set([](const Eigen::Vector3d& x, double) { return x.x() > 0.8 ? 0.1 : 1.0; }, 0.0);
+    phi.advance();
+    const std::size_t n = s.lay.size();
+    const std::array<std::vector<double>, 3> contra{
+        std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    const std::vector<double> gamma(n, 1e-9);
+    ScalarStep st;
+    st.dt = 1e-6;  // the interior keeps its values
+    st.contravariant = &contra;
+    st.diffusivity = &gamma;
+    st.scheme = ConvectionScheme::FirstOrderUpwind;
+    st.positive = positive;
+    phi.solve(st);
+    const double boundary = phi.value()[s.lay.index(0, 8, 4, 0)];
+    if (positive) {
+      EXPECT_NEAR(boundary, 0.1, 1e-9);
+    } else {
+      EXPECT_NEAR(boundary, (4.0 * 0.1 - 1.0) / 3.0, 1e-9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace carena::flow

@@ -153,8 +153,15 @@ TEST(Plate, FamilyLevelsAreTheFinestGridWithLinesRemoved) {
         EXPECT_EQ((coarse.point(i, j, 0) - fine.point(s * i, s * j, 0)).norm(), 0.0);
     EXPECT_EQ(find_patch(coarse, Face::JMin, BoundaryKind::Wall)->begin[0], 16 / s);
   }
-  p.level = 4;  // 16 cells ahead of the edge, 32 along, 24 high: 24 does not divide by 16
+  p.level = 4;  // 16 cells ahead of the edge leave 1 at level 4: too few
   EXPECT_THROW(generate_plate(p), Error);
+  p.ni_upstream = 33;  // 32, 32 and 24 cells: only the 24 across do not divide by 16
+  try {
+    generate_plate(p);
+    ADD_FAILURE() << "nj = 25 cannot coarsen to level 4";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nj"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Extrude, OneCellThickWithSymmetryFaces) {

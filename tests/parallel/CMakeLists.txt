@@ -22,3 +22,12 @@ add_test(NAME parallel.cavity_job_on_two_ranks
     ${PROJECT_BINARY_DIR}/test-output/cavity_two_ranks)
 set_tests_properties(parallel.cavity_job_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The SST flat plate: `carena run` on 1 rank against `mpirun -np 2 carena run`.
+add_test(NAME parallel.sst_plate_on_two_ranks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_ranks_sst.sh $<TARGET_FILE:carena>
+    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/flatplate_sst.toml
+    ${PROJECT_BINARY_DIR}/test-output/sst_two_ranks)
+set_tests_properties(parallel.sst_plate_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "match")
