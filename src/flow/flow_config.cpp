@@ -158,8 +158,9 @@ const bool declared = [] {
                       "outer iterations, its eddy viscosity the momentum equations. Inflows and "
                       "far fields carry the free-stream turbulence, walls are resolved (first "
                       "point at y+ about 1)")
-            .add(KeySpec::string("model", "none",
-                                 "none (laminar) or a registered model: sst (Menter 2003), ddes (DDES on SST)"))
+            .add(KeySpec::string(
+                "model", "none",
+                "none (laminar) or a registered model: sst (Menter 2003), ddes (DDES on SST)"))
             .add(KeySpec::real("intensity", 1e-3, "-",
                                "free-stream turbulence intensity sqrt(2k/3) / |U_inf|")
                      .above(0.0))

@@ -29,6 +29,7 @@
 #include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
 #include "flow/turbulence_model.hpp"
+#include "flow/wall_distribution.hpp"
 #include "forces/shedding.hpp"
 #include "grid/grid_case.hpp"
 #include "grid/split.hpp"
@@ -125,7 +126,7 @@ class FlowJob : public Job {
     if (spec_.forces.enabled) {
       const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);  // collective
       for (const double xs : spec_.forces.cf_stations) {
-        if (!station(samples, xs)) {
+        if (!wall_station(samples, xs)) {
           config.section("flow.forces")
               .fail("cf_stations",
                     fmt::format("x = {} m lies on none of the chosen walls' first grid line", xs));
@@ -503,43 +504,10 @@ class FlowJob : public Job {
     if (!writer_ || samples.empty()) return;
     const ForcesSpec& f = spec_.forces;
     const double q = 0.5 * f.loads.rho * f.reference_velocity * f.reference_velocity;
-    // Cf signed by the shear's x component (positive where the wall is dragged downstream)
-    const auto cf = [q](const WallSample& s) {
-      return std::copysign(s.shear.norm(), s.shear.x()) / q;
-    };
-    io::CsvWriter csv(ctx.output / "wall_distribution.csv", {{"x", "m"},
-                                                             {"y", "m"},
-                                                             {"z", "m"},
-                                                             {"Cp", "-"},
-                                                             {"Cf", "-"},
-                                                             {"tau_x", "Pa"},
-                                                             {"tau_y", "Pa"},
-                                                             {"tau_z", "Pa"}});
-    io::Panel cp_panel, cf_panel;
-    cp_panel.title = "Pressure coefficient";
-    cf_panel.title = "Skin friction coefficient";
-    cp_panel.xlabel = cf_panel.xlabel = "x [m]";
-    cp_panel.ylabel = "Cp";
-    cf_panel.ylabel = "Cf";
-    std::string last;
-    for (const WallSample& s : samples) {
-      csv.row({s.x.x(), s.x.y(), s.x.z(), s.p / q, cf(s), s.shear.x(), s.shear.y(), s.shear.z()});
-      if (s.patch != last) {
-        cp_panel.series.push_back({});
-        cp_panel.series.back().label = s.patch;
-        cf_panel.series.push_back(cp_panel.series.back());
-        last = s.patch;
-      }
-      cp_panel.series.back().x.push_back(s.x.x());
-      cp_panel.series.back().y.push_back(s.p / q);
-      cf_panel.series.back().x.push_back(s.x.x());
-      cf_panel.series.back().y.push_back(cf(s));
-    }
-    io::plot_png(ctx.output / "wall_distribution.png", {cf_panel, cp_panel},
-                 "carena flow: wall distribution");
+    write_wall_distribution(ctx.output, samples, q);
     for (const double xs : f.cf_stations) {
-      const auto at = station(samples, xs);  // setup() checked the grid as built
-      if (!at) {                             // a moving grid has carried the wall away from it
+      const auto at = wall_station(samples, xs);  // setup() checked the grid as built
+      if (!at) {                                  // a moving grid has carried the wall away from it
         log().warn(
             "forces: x = {} m lies on none of the chosen walls' first grid line now; its "
             "skin friction is not reported",
@@ -548,23 +516,10 @@ class FlowJob : public Job {
       }
       const WallSample &sa = samples[at->first], &sb = samples[at->first + 1];
       const double w = at->second;
-      ctx.summary.set(fmt::format("cf_at_x_{}", xs), (1.0 - w) * cf(sa) + w * cf(sb), "-",
+      ctx.summary.set(fmt::format("cf_at_x_{}", xs),
+                      (1.0 - w) * skin_friction(sa, q) + w * skin_friction(sb, q), "-",
                       fmt::format("skin friction at x = {} m (patch '{}')", xs, sa.patch));
     }
-  }
-
-  /// The first pair of consecutive samples of a patch that brackets x = xs: the first's index
-  /// and the weight of the second.
-  static std::optional<std::pair<std::size_t, double>> station(
-      const std::vector<WallSample>& samples, double xs) {
-    for (std::size_t m = 0; m + 1 < samples.size(); ++m) {
-      const WallSample &a = samples[m], &b = samples[m + 1];
-      if (a.patch != b.patch) continue;
-      const double lo = std::min(a.x.x(), b.x.x()), hi = std::max(a.x.x(), b.x.x());
-      if (xs < lo || xs > hi || !(hi > lo)) continue;
-      return std::make_pair(m, (xs - a.x.x()) / (b.x.x() - a.x.x()));
-    }
-    return std::nullopt;
   }
 
   /// First sample of the averaging window: from [flow.forces] average_from, or the second half

@@ -9,6 +9,40 @@
 
 namespace carena::flow {
 
+namespace {
+
+/// D_j u_c at every stored point, (c, j).
+using VelocityDifferences = std::array<std::array<std::vector<double>, 3>, 3>;
+
+VelocityDifferences velocity_differences(const FlowSolver& solver) {
+  VelocityDifferences du;
+  for (std::size_t c = 0; c < 3; ++c)
+    for (int j = 0; j < 3; ++j)
+      du[c][static_cast<std::size_t>(j)] = solver.geometry().difference(solver.velocity()[c], j);
+  return du;
+}
+
+/// The viscous stress rho nu (grad u + grad u^T) at stored point q.
+Eigen::Matrix3d viscous_stress(const FlowSolver& solver, const VelocityDifferences& du,
+                               std::size_t q, double rho) {
+  const Eigen::Matrix3d m = solver.geometry().cartesian_derivatives(q);
+  Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
+  for (std::size_t c = 0; c < 3; ++c) {
+    const Eigen::Vector3d d(du[c][0][q], du[c][1][q], du[c][2][q]);
+    grad.row(static_cast<int>(c)) = (m.transpose() * d).transpose();
+  }
+  return rho * solver.settings().nu * (grad + grad.transpose());
+}
+
+/// A wall patch the spec chooses (its list, or every wall when the list is empty).
+bool chosen(const WallLoadsSpec& spec, const grid::Patch& patch) {
+  return patch.kind == grid::BoundaryKind::Wall &&
+         (spec.patches.empty() ||
+          std::find(spec.patches.begin(), spec.patches.end(), patch.name) != spec.patches.end());
+}
+
+}  // namespace
+
 forces::Loads wall_loads(const FlowSolver& solver, const grid::Block& block,
                          const WallLoadsSpec& spec) {
   return wall_loads(solver, grid::single_block_grid(block), spec);
@@ -38,26 +72,14 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
   }
   const Geometry& geo = solver.geometry();
   const Layout& lay = geo.layout();
-  const auto& u = solver.velocity();
   const auto& p = solver.pressure();
-  // D_j u_c at every stored point.
-  std::array<std::array<std::vector<double>, 3>, 3> du;
-  for (int c = 0; c < 3; ++c) {
-    for (int j = 0; j < 3; ++j) {
-      du[static_cast<std::size_t>(c)][static_cast<std::size_t>(j)] =
-          geo.difference(u[static_cast<std::size_t>(c)], j);
-    }
-  }
-  const double nu = solver.settings().nu;
+  const VelocityDifferences du = velocity_differences(solver);
 
   forces::Loads total;
   for (int blk = 0; blk < lay.blocks(); ++blk) {
     const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const grid::Patch& patch : block.patches()) {
-      if (patch.kind != grid::BoundaryKind::Wall) continue;
-      if (!spec.patches.empty() &&
-          std::find(spec.patches.begin(), spec.patches.end(), patch.name) == spec.patches.end())
-        continue;
+      if (!chosen(spec, patch)) continue;
       const int d = grid::face_direction(patch.face);
       const bool max_face = grid::face_is_max(patch.face);
       const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
@@ -80,18 +102,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
           // The stored point (periodic planes map back to plane 0).
           const auto q = lay.stored(blk, ijk);
           s.p.push_back(spec.rho * p[q]);
-          Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
-          for (int c = 0; c < 3; ++c) {
-            for (int i = 0; i < 3; ++i) {
-              double g = 0.0;
-              for (int j = 0; j < 3; ++j) {
-                g += geo.b(j, i)[q] *
-                     du[static_cast<std::size_t>(c)][static_cast<std::size_t>(j)][q];
-              }
-              grad(c, i) = g / geo.jacobian()[q];
-            }
-          }
-          s.tau.push_back(spec.rho * nu * (grad + grad.transpose()));
+          s.tau.push_back(viscous_stress(solver, du, q, spec.rho));
         }
       }
       // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
@@ -112,11 +123,7 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
                                      const WallLoadsSpec& spec) {
   const Geometry& geo = solver.geometry();
   const Layout& lay = geo.layout();
-  const auto& u = solver.velocity();
-  std::array<std::array<std::vector<double>, 3>, 3> du;
-  for (std::size_t c = 0; c < 3; ++c)
-    for (int j = 0; j < 3; ++j) du[c][static_cast<std::size_t>(j)] = geo.difference(u[c], j);
-  const double nu = solver.settings().nu;
+  const VelocityDifferences du = velocity_differences(solver);
   // this rank's samples, packed as 8 doubles: the patch's index over the grid's blocks, x (3),
   // p and the shear (3)
   std::vector<double> mine;
@@ -131,10 +138,7 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
     const grid::Block& block = grid.blocks[gb];
     for (std::size_t pi = 0; pi < block.patches().size(); ++pi) {
       const grid::Patch& patch = block.patches()[pi];
-      if (patch.kind != grid::BoundaryKind::Wall) continue;
-      if (!spec.patches.empty() &&
-          std::find(spec.patches.begin(), spec.patches.end(), patch.name) == spec.patches.end())
-        continue;
+      if (!chosen(spec, patch)) continue;
       const int d = grid::face_direction(patch.face);
       const bool max_face = grid::face_is_max(patch.face);
       const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
@@ -145,15 +149,7 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
         ijk[static_cast<std::size_t>(t1)] = w;
         ijk[static_cast<std::size_t>(t2)] = patch.begin[1];
         const auto q = lay.stored(blk, ijk);
-        Eigen::Matrix3d grad;  // grad(c, i) = d u_c / d x_i
-        for (std::size_t c = 0; c < 3; ++c) {
-          for (int i = 0; i < 3; ++i) {
-            double g = 0.0;
-            for (int j = 0; j < 3; ++j) g += geo.b(j, i)[q] * du[c][static_cast<std::size_t>(j)][q];
-            grad(static_cast<int>(c), i) = g / geo.jacobian()[q];
-          }
-        }
-        const Eigen::Matrix3d tau = spec.rho * nu * (grad + grad.transpose());
+        const Eigen::Matrix3d tau = viscous_stress(solver, du, q, spec.rho);
         // the wall normal into the fluid (its sign does not matter for the tangential part
         // of tau n, which is the same for n and -n up to the sign; it is taken into the fluid)
         Eigen::Vector3d n(geo.b(d, 0)[q], geo.b(d, 1)[q], geo.b(d, 2)[q]);

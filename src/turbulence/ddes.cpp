@@ -92,13 +92,7 @@ namespace {
 const bool registered = flow::TurbulenceRegistry::instance().add(
     "ddes", "delayed detached-eddy simulation on SST, Gritskevich et al. (docs/turbulence.md)",
     [](flow::FlowSolver& flow, const flow::TurbulenceSpec& spec) {
-      SstSettings s;
-      s.intensity = spec.intensity;
-      s.viscosity_ratio = spec.viscosity_ratio;
-      s.freestream = spec.freestream;
-      s.solver = spec.solver;
-      s.scheme = spec.scheme;
-      return std::make_unique<DdesModel>(flow, std::move(s));
+      return std::make_unique<DdesModel>(flow, SstSettings::from(spec));
     });
 
 }  // namespace

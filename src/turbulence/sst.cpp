@@ -11,6 +11,16 @@
 
 namespace carena::turbulence {
 
+SstSettings SstSettings::from(const flow::TurbulenceSpec& spec) {
+  SstSettings s;
+  s.intensity = spec.intensity;
+  s.viscosity_ratio = spec.viscosity_ratio;
+  s.freestream = spec.freestream;
+  s.solver = spec.solver;
+  s.scheme = spec.scheme;
+  return s;
+}
+
 SstTerms SstModel::closure(const SstConstants& c, const SstPoint& p) {
   SstTerms t;
   const Eigen::Matrix3d s = 0.5 * (p.grad_u + p.grad_u.transpose());
@@ -300,13 +310,7 @@ namespace {
 const bool registered = flow::TurbulenceRegistry::instance().add(
     "sst", "Menter SST k-omega, 2003 form (docs/turbulence.md)",
     [](flow::FlowSolver& flow, const flow::TurbulenceSpec& spec) {
-      SstSettings s;
-      s.intensity = spec.intensity;
-      s.viscosity_ratio = spec.viscosity_ratio;
-      s.freestream = spec.freestream;
-      s.solver = spec.solver;
-      s.scheme = spec.scheme;
-      return std::make_unique<SstModel>(flow, std::move(s));
+      return std::make_unique<SstModel>(flow, SstSettings::from(spec));
     });
 
 }  // namespace

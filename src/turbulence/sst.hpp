@@ -65,6 +65,8 @@ struct SstSettings {
   /// stencil undershoots to negative values; CFL3D also advects its turbulence equations at
   /// first order by default).
   flow::ConvectionScheme scheme = flow::ConvectionScheme::FirstOrderUpwind;
+  /// The settings of a [flow.turbulence] section (the default constants).
+  static SstSettings from(const flow::TurbulenceSpec& spec);
 };
 
 class SstModel : public flow::TurbulenceModel {

@@ -23,12 +23,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/runner.hpp"
+#include "support/summary.hpp"
 #include "support/validation.hpp"
 
 namespace carena {
@@ -63,16 +63,6 @@ void report(const std::string& intro, const std::vector<std::pair<std::string, S
                   fs::copy_options::overwrite_existing);
 }
 
-double summary_value(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": \\{\"value\": ([-+0-9.eE]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) {
-    ADD_FAILURE() << "summary.json has no " << key;
-    return std::nan("");
-  }
-  return std::stod(m[1].str());
-}
-
 Shedding run(const std::string& case_name, const std::string& tag,
              std::vector<std::string> overrides) {
   RunOptions o;
@@ -83,8 +73,9 @@ Shedding run(const std::string& case_name, const std::string& tag,
   const fs::path dir = run_case(o);
   std::ifstream in(dir / "summary.json");
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Shedding s{summary_value(json, "strouhal"), summary_value(json, "mean_drag_coefficient"),
-             summary_value(json, "lift_amplitude"), dir};
+  Shedding s{testing::summary_value(json, "strouhal"),
+             testing::summary_value(json, "mean_drag_coefficient"),
+             testing::summary_value(json, "lift_amplitude"), dir};
   std::printf("%s: St %.4f, mean Cd %.4f, lift amplitude %.4f\n", tag.c_str(), s.strouhal, s.drag,
               s.lift);
   return s;

@@ -114,18 +114,15 @@ ScalarErrors solve_skewed(int n, ConvectionScheme scheme = ConvectionScheme::Sec
   return e;
 }
 
-// Second order in space (and time, dt proportional to h), as the momentum equations with the
-// same stencils: required >= 1.9 in L2 and Linf on the finest pair, as for the velocity. The
-// grids are finer than the momentum study's because the Linf order is pre-asymptotic below
-// 33^3 (measured 2026-12-18: L2 1.90, 1.94 and Linf 1.99, 1.62 on 13 -> 17 -> 21; L2 1.97, 2.00
-// and Linf 1.83, 1.98 on 17 -> 33 -> 65). One linear solve per step keeps 65^3 at about 12 s.
-TEST(ScalarTransport, SpaceOrderOnSkewedStretchedGrid) {
-  const std::vector<int> sizes =
-      full() ? std::vector<int>{33, 65, 97} : std::vector<int>{17, 33, 65};
+/// Solves on each grid of `sizes` and requires the observed order of the finest pair, L2 and
+/// Linf, to be at least `required`; every pair's orders are printed.
+void expect_space_order(const std::vector<int>& sizes, ConvectionScheme scheme, bool positive,
+                        double required) {
   std::vector<ScalarErrors> e;
   for (int n : sizes) {
-    e.push_back(solve_skewed(n));
-    std::printf("scalar, n = %d: L2 %.3e Linf %.3e\n", n, e.back().l2, e.back().linf);
+    e.push_back(solve_skewed(n, scheme, positive));
+    std::printf("scalar, scheme %d, n = %d: L2 %.3e Linf %.3e\n", static_cast<int>(scheme), n,
+                e.back().l2, e.back().linf);
   }
   for (std::size_t g = 1; g < e.size(); ++g) {
     const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
@@ -133,10 +130,20 @@ TEST(ScalarTransport, SpaceOrderOnSkewedStretchedGrid) {
     const double oi = std::log(e[g - 1].linf / e[g].linf) / r;
     std::printf("order %d -> %d: L2 %.2f Linf %.2f\n", sizes[g - 1], sizes[g], o2, oi);
     if (g + 1 == e.size()) {
-      EXPECT_GE(o2, 1.9);
-      EXPECT_GE(oi, 1.9);
+      EXPECT_GE(o2, required);
+      EXPECT_GE(oi, required);
     }
   }
+}
+
+// Second order in space (and time, dt proportional to h), as the momentum equations with the
+// same stencils: required >= 1.9 in L2 and Linf on the finest pair, as for the velocity. The
+// grids are finer than the momentum study's because the Linf order is pre-asymptotic below
+// 33^3 (measured 2026-12-18: L2 1.90, 1.94 and Linf 1.99, 1.62 on 13 -> 17 -> 21; L2 1.97, 2.00
+// and Linf 1.83, 1.98 on 17 -> 33 -> 65). One linear solve per step keeps 65^3 at about 12 s.
+TEST(ScalarTransport, SpaceOrderOnSkewedStretchedGrid) {
+  expect_space_order(full() ? std::vector<int>{33, 65, 97} : std::vector<int>{17, 33, 65},
+                     ConvectionScheme::SecondOrderUpwind, false, 1.9);
 }
 
 // The turbulence equations' convection: first-order upwind, with the positivity form on (which
@@ -144,22 +151,7 @@ TEST(ScalarTransport, SpaceOrderOnSkewedStretchedGrid) {
 // for the second-order schemes: the formal order less 0.1, 0.9, in L2 and Linf (measured
 // 2026-12-18 on 17 -> 33 -> 65: L2 0.99, 1.00; Linf 0.87, 0.92, rising from 0.73 on 9 -> 17).
 TEST(ScalarTransport, FirstOrderUpwindIsFirstOrder) {
-  const std::vector<int> sizes{17, 33, 65};
-  std::vector<ScalarErrors> e;
-  for (int n : sizes) {
-    e.push_back(solve_skewed(n, ConvectionScheme::FirstOrderUpwind, true));
-    std::printf("scalar upwind1, n = %d: L2 %.3e Linf %.3e\n", n, e.back().l2, e.back().linf);
-  }
-  for (std::size_t g = 1; g < e.size(); ++g) {
-    const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
-    const double o2 = std::log(e[g - 1].l2 / e[g].l2) / r;
-    const double oi = std::log(e[g - 1].linf / e[g].linf) / r;
-    std::printf("order %d -> %d: L2 %.2f Linf %.2f\n", sizes[g - 1], sizes[g], o2, oi);
-    if (g + 1 == e.size()) {
-      EXPECT_GE(o2, 0.9);
-      EXPECT_GE(oi, 0.9);
-    }
-  }
+  expect_space_order({17, 33, 65}, ConvectionScheme::FirstOrderUpwind, true, 0.9);
 }
 
 }  // namespace

@@ -23,7 +23,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +30,7 @@
 #include "analysis/grid_uncertainty.hpp"
 #include "core/runner.hpp"
 #include "io/plot.hpp"
+#include "support/summary.hpp"
 #include "support/validation.hpp"
 
 namespace carena {
@@ -62,16 +62,6 @@ Cfl3d read_reference() {
   return r;
 }
 
-double summary_value(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": \\{\"value\": ([-+0-9.eE]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) {
-    ADD_FAILURE() << "summary.json has no " << key;
-    return std::nan("");
-  }
-  return std::stod(m[1].str());
-}
-
 struct Plate {
   int level = 0;
   double cf = 0.0, cd = 0.0, cells = 0.0;
@@ -91,8 +81,8 @@ Plate run(int level) {
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Plate p;
   p.level = level;
-  p.cf = summary_value(json, "cf_at_x_0.97");
-  p.cd = summary_value(json, "last_Cx");
+  p.cf = testing::summary_value(json, "cf_at_x_0.97");
+  p.cd = testing::summary_value(json, "last_Cx");
   p.output = dir;
   const int stride = 1 << level;
   p.cells = (224.0 + 48.0) / stride * 192.0 / stride;
