@@ -187,7 +187,8 @@ const bool declared = [] {
   r.add(
       SectionSchema("flow.forces",
                     "Pressure and viscous forces and moments on wall patches, as time histories "
-                    "(forces.csv, forces.png)")
+                    "(forces.csv, forces.png), and the wall distribution of Cp and Cf at the end "
+                    "(wall_distribution.csv, .png)")
           .add(KeySpec::boolean("enabled", false, "integrate and write the histories"))
           .add(KeySpec::strings("patches", {}, "wall patch names (empty: every wall patch)"))
           .add(KeySpec::reals("centre", {0.0, 0.0, 0.0}, "m", "moment reference point").length(3))

@@ -16,9 +16,10 @@ using VelocityDifferences = std::array<std::array<std::vector<double>, 3>, 3>;
 
 VelocityDifferences velocity_differences(const FlowSolver& solver) {
   VelocityDifferences du;
-  for (std::size_t c = 0; c < 3; ++c)
+  for (std::size_t c = 0; c < 3; ++c) {
     for (int j = 0; j < 3; ++j)
       du[c][static_cast<std::size_t>(j)] = solver.geometry().difference(solver.velocity()[c], j);
+  }
   return du;
 }
 
