@@ -123,7 +123,7 @@ class FlowJob : public Job {
                 "needs [flow.forces] enabled = true (the stations' skin friction "
                 "comes from the wall distribution)");
     }
-    if (spec_.forces.enabled) {
+    if (spec_.forces.enabled && !spec_.forces.cf_stations.empty()) {
       const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);  // collective
       for (const double xs : spec_.forces.cf_stations) {
         if (!wall_station(samples, xs)) {

@@ -55,7 +55,6 @@ DdesModel::DdesModel(flow::FlowSolver& flow, SstSettings settings, DdesConstants
 }
 
 void DdesModel::modify(std::size_t q, const SstPoint& point, SstTerms& terms) {
-  if (h_max_.empty()) return;  // the base class's first evaluation, during construction
   const DdesTerms d = blend(settings().constants, constants_, point, terms, h_max_[q]);
   fd_[q] = d.f_d;
   ratio_[q] = d.l_rans > 0.0 ? d.l_ddes / d.l_rans : 1.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "flow/flow_solver.hpp"
+#include "log_layer.hpp"
 #include "turbulence/ddes.hpp"
 
 namespace carena::turbulence {
@@ -21,12 +22,7 @@ const DdesConstants kD;
 // the RANS length (the grid-induced separation that DDES was made to prevent).
 TEST(DdesBlend, LogLayerIsShielded) {
   const double ut = 0.05, y = 0.01, nu = 1e-6;
-  SstPoint p;
-  p.k = ut * ut / std::sqrt(kC.beta_star);
-  p.omega = ut / (std::sqrt(kC.beta_star) * kC.kappa * y);
-  p.nu = nu;
-  p.wall_distance = y;
-  p.grad_u(0, 1) = ut / (kC.kappa * y);
+  SstPoint p = test::log_layer_point(kC, ut, y, nu);
   const SstTerms t = SstModel::closure(kC, p);
   const DdesTerms d = DdesModel::blend(kC, kD, p, t, 1e-4 * y);
   EXPECT_NEAR(d.r_d, 1.0 + nu / (kC.kappa * ut * y), 1e-9);

@@ -9,6 +9,7 @@
 
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "log_layer.hpp"
 #include "turbulence/sst.hpp"
 
 namespace carena::turbulence {
@@ -22,12 +23,7 @@ const SstConstants kC;
 // so the limiter is off), and production equal to dissipation, u_tau^3 / (kappa y).
 TEST(SstClosure, LogLayerIsInEquilibrium) {
   const double ut = 0.05, y = 0.01, nu = 1e-6;
-  SstPoint p;
-  p.k = ut * ut / std::sqrt(kC.beta_star);
-  p.omega = ut / (std::sqrt(kC.beta_star) * kC.kappa * y);
-  p.nu = nu;
-  p.wall_distance = y;
-  p.grad_u(0, 1) = ut / (kC.kappa * y);
+  SstPoint p = test::log_layer_point(kC, ut, y, nu);
   p.grad_k.setZero();
   p.grad_omega = Eigen::Vector3d(0.0, -p.omega / y, 0.0);
   const SstTerms t = SstModel::closure(kC, p);
