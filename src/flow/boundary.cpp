@@ -44,11 +44,31 @@ BoundaryMap::BoundaryMap(
   const Layout& lay = geometry.layout();
   point_of_.assign(lay.size(), -1);
   std::vector<int> best(lay.size(), -1);
+  // Points of overset outer boundaries: receptors, which need no condition.
+  std::vector<char> overset_face(lay.size(), 0);
   for (int blk = 0; blk < lay.blocks(); ++blk) {
     const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const auto& patch : block.patches()) {
       if (patch.kind == grid::BoundaryKind::Periodic || patch.kind == grid::BoundaryKind::Interface)
         continue;
+      if (patch.kind == grid::BoundaryKind::Overset) {
+        const int d = grid::face_direction(patch.face);
+        if (lay.periodic(blk, d)) continue;
+        const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
+        const int t2 = 3 - d - t1;
+        const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
+        const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
+        for (int b = patch.begin[1]; b < e2; ++b) {
+          for (int a = patch.begin[0]; a < e1; ++a) {
+            std::array<int, 3> p{};
+            p[static_cast<std::size_t>(d)] = grid::face_is_max(patch.face) ? lay.n(blk, d) - 1 : 0;
+            p[static_cast<std::size_t>(t1)] = a;
+            p[static_cast<std::size_t>(t2)] = b;
+            overset_face[lay.index(blk, p[0], p[1], p[2])] = 1;
+          }
+        }
+        continue;
+      }
       int cond = -1;
       for (std::size_t c = 0; c < conditions_.size(); ++c) {
         if (conditions_[c].patch == patch.name) cond = static_cast<int>(c);
@@ -108,7 +128,7 @@ BoundaryMap::BoundaryMap(
   for (std::size_t q = 0; q < lay.size(); ++q) {
     if (!lay.owned(q)) continue;
     const auto p = lay.ijk(q);
-    if (lay.on_boundary(p) && point_of_[q] < 0) {
+    if (lay.on_boundary(p) && point_of_[q] < 0 && overset_face[q] == 0) {
       throw Error(point_text(lay, p) + ": a boundary point on no patch with a flow condition");
     }
   }

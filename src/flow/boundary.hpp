@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "flow/geometry.hpp"
+#include "flow/overset_rows.hpp"
 #include "grid/block.hpp"
 
 namespace carena::flow {
@@ -112,11 +113,20 @@ class BoundaryMap {
   }
   /// Whether some boundary imposes the pressure level.
   bool pressure_fixed() const;
+  /// The overset roles of the points (flow::OversetRows, owned by the solver; null: none).
+  void set_overset(const OversetRows* overset) { overset_ = overset; }
+  const OversetRows* overset() const { return overset_; }
+  /// A point whose row is an overset interpolation or a hole rather than its equation.
+  bool replaced(std::size_t node) const { return overset_ != nullptr && overset_->replaced(node); }
+  /// A point whose discretized interior equations are solved: neither a boundary point nor
+  /// replaced.
+  bool solved(std::size_t node) const { return point_of_[node] < 0 && !replaced(node); }
 
  private:
   std::vector<BoundaryCondition> conditions_;
   std::vector<BoundaryPoint> points_;
   std::vector<long> point_of_;
+  const OversetRows* overset_ = nullptr;
 };
 
 }  // namespace carena::flow

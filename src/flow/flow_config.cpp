@@ -172,6 +172,24 @@ const bool declared = [] {
             .add(KeySpec::reals("freestream_velocity", {}, "m/s",
                                 "U_inf (empty: the velocity of the first inflow or far-field "
                                 "[[flow.boundary]])")));
+  r.add(SectionSchema("flow.overset",
+                      "Overset grids (docs/overset.md), used when the grid has overset patches "
+                      "([grid] type = \"overset\"): carena's domain connectivity and the "
+                      "interpolation rows in the flow's matrices")
+            .add(KeySpec::integer("fringe_depth", 2,
+                                  "receptor layers at outer boundaries and holes (2 for the "
+                                  "solver's stencils; 3 gives the fourth-order scheme room)")
+                     .range(2, 8))
+            .add(KeySpec::integer("wall_layers", 4,
+                                  "index layers next to a block's walls that an equal-priority "
+                                  "grid cannot take over")
+                     .range(0, 100))
+            .add(KeySpec::boolean("conservative", false,
+                                  "mass-conserving inner fringes: their faces carry the "
+                                  "interpolated flux with one correction per block that makes "
+                                  "the net flux zero (closed to the pressure correction)"))
+            .add(KeySpec::boolean("write_connectivity", true,
+                                  "write overset/receptors.csv and overset/orphans.csv")));
   r.add(SectionSchema("flow.cavity_check",
                       "Centreline velocities against Ghia, Ghia & Shin (1982), J. Comput. Phys. "
                       "48, 387-411")
@@ -266,6 +284,13 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.steady_tolerance = f.real("steady_tolerance");
   spec.settings.momentum = solver_settings(config.section("flow.momentum_solver"));
   spec.settings.pressure = solver_settings(config.section("flow.pressure_solver"));
+  {
+    Section o = config.section("flow.overset");
+    spec.settings.overset.assembly.fringe_depth = o.integer32("fringe_depth");
+    spec.settings.overset.assembly.wall_layers = o.integer32("wall_layers");
+    spec.settings.overset.conservative = o.boolean("conservative");
+    spec.write_connectivity = o.boolean("write_connectivity");
+  }
 
   Section g = config.section("flow.grid");
   const auto pts = g.integers("points");

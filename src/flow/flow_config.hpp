@@ -67,6 +67,7 @@ struct FlowCaseSpec {
   TurbulenceSpec turbulence;    ///< model "none": laminar
   int checkpoint_interval = 0;  ///< steps between checkpoints (0: none)
   int checkpoint_keep = 3;      ///< how many checkpoints are kept
+  bool write_connectivity = true;  ///< overset: receptors.csv and orphans.csv
 };
 
 /// Reads and checks the flow sections; throws carena::InputError naming file and line.

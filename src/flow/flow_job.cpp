@@ -28,6 +28,7 @@
 #include "flow/cavity_check.hpp"
 #include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/overset_report.hpp"
 #include "flow/turbulence_model.hpp"
 #include "flow/wall_distribution.hpp"
 #include "forces/shedding.hpp"
@@ -106,7 +107,20 @@ class FlowJob : public Job {
       decomposition_ = parallel::decompose(grid_, group.size);
       dist = {MPI_COMM_WORLD, decomposition_.rank_of_block};
     }
+    if (spec_.from_generator && grid::read_grid_spec(config).type == "overset") {
+      const grid::GridSpec gs = grid::read_grid_spec(config);
+      spec_.settings.overset.priority = gs.priority;
+      spec_.settings.overset.group = gs.group;
+      if (spec_.turbulence.model != "none")
+        config.section("flow.turbulence")
+            .fail("model", "turbulence models do not run on overset grids yet (their wall "
+                           "distance and gradients stop at the fringes)");
+    }
     solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings, dist);
+    if (solver_->overset().any()) {
+      for (std::size_t q = 0; q < solver_->layout().size(); ++q)
+        iblank_.push_back(solver_->overset().iblank(q));
+    }
     if (spec_.turbulence.model != "none") {
       try {
         turbulence_ = TurbulenceRegistry::instance().create(spec_.turbulence.model, *solver_,
@@ -144,6 +158,7 @@ class FlowJob : public Job {
       ctx.summary.set("load_imbalance", decomposition_.imbalance(), "-",
                       "points of the busiest rank over the mean");
     }
+    if (solver_->overset().any()) report_connectivity(*solver_, ctx, spec_.write_connectivity);
     const InitialSpec init = spec_.initial;
     solver_->set_initial([init](const Eigen::Vector3d& x, double) { return init.at(x); }, {}, 0.0);
     const fs::path checkpoints = ctx.output / "checkpoints";
@@ -166,7 +181,8 @@ class FlowJob : public Job {
                                              {"max velocity change", "m/s"},
                                              {"dt", "s"},
                                              {"CFL", "-"},
-                                             {"turbulence residual", "-"}},
+                                             {"turbulence residual", "-"},
+                                             {"fringe imbalance", "-"}},
           ctx.resume);
       vtk = std::make_unique<io::VtkWriter>(ctx.output, "fields", ctx.resume);
     }
@@ -195,6 +211,7 @@ class FlowJob : public Job {
       last_dt = r.dt;
       if (solver_->time() < spec_.t_end * (1.0 - 1e-12)) dt_min = std::min(dt_min, r.dt);
       outer_total += r.outer;
+      fringe_.add(r);
       change = 0.0;
       for (std::size_t c = 0; c < 3; ++c) {
         for (std::size_t q = 0; q < before[c].size(); ++q) {
@@ -206,7 +223,8 @@ class FlowJob : public Job {
         history->row(
             {static_cast<double>(r.step), r.time, static_cast<double>(r.outer), r.momentum_residual,
              r.continuity_residual, static_cast<double>(r.momentum_iterations),
-             static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl, r.other_residual});
+             static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl, r.other_residual,
+             r.fringe_imbalance});
       }
       std::vector<std::pair<std::string, double>> shown{{"mom", r.momentum_residual},
                                                         {"div", r.continuity_residual}};
@@ -241,6 +259,7 @@ class FlowJob : public Job {
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
+    if (solver_->overset().any()) fringe_.report(ctx.summary);
     if (turbulence_) turbulence_->report(ctx.summary);  // collective
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);  // collective
@@ -341,6 +360,7 @@ class FlowJob : public Job {
                                                 &solver_->velocity()[2], &solver_->pressure()};
     if (turbulence_)
       for (const auto& f : turbulence_->output_fields()) out.push_back(f.values);
+    if (!iblank_.empty()) out.push_back(&iblank_);
     return out;
   }
 
@@ -395,6 +415,7 @@ class FlowJob : public Job {
     std::vector<std::string> extra;
     if (turbulence_)
       for (const auto& f : turbulence_->output_fields()) extra.push_back(f.name);
+    if (!iblank_.empty()) extra.emplace_back("iblank");  // 1 active, 0 hole, -1 fringe
     std::vector<io::VtkBlockFields> fields;
     for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
       const auto& block = grid_.blocks[gb];
@@ -566,6 +587,8 @@ class FlowJob : public Job {
   forces::Loads last_loads_;
   grid::Grid grid_;
   std::unique_ptr<FlowSolver> solver_;
+  std::vector<double> iblank_;  ///< overset: per stored point, for the VTK output
+  FringeHistory fringe_;
   std::unique_ptr<TurbulenceModel> turbulence_;  ///< its stage refers to the solver: after it
 };
 

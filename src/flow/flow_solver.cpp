@@ -61,7 +61,21 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     throw Error("block '" + block_name_ +
                 "': a symmetry plane cannot rotate with the grid (symmetry planes must stay "
                 "normal to a coordinate axis)");
-  projection_ = std::make_unique<Projection>(geo_, bcs_, settings_.pressure);
+  if (has_overset_patches(grid)) {
+    if (geo_.layout().ranks() > 1)
+      throw Error("flow: overset grids run on one process (blocks '" + block_name_ +
+                  "'); run without mpirun");
+    if (settings_.overset.assembly.fringe_depth < 2)
+      throw Error(fmt::format(
+          "flow: overset fringe depth {} is below the 2 layers the solver's stencils need",
+          settings_.overset.assembly.fringe_depth));
+    overset::Assembler assembler(settings_.overset.assembly);
+    connectivity_ = assembler.assemble(overset_views(grid, settings_.overset));
+    overset_ = OversetRows(grid, geo_.layout(), connectivity_);
+    bcs_.set_overset(&overset_);
+  }
+  projection_ =
+      std::make_unique<Projection>(geo_, bcs_, settings_.pressure, settings_.overset.conservative);
   stages_.add("convecting velocity", [this] { update_contravariant(); });
   stages_.add("momentum", [this] { solve_momentum(); });
   stages_.add("pressure", [this] { solve_pressure(); });
@@ -98,6 +112,9 @@ void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunctio
       v += Eigen::Vector3d(xdot_[0][bp.node], xdot_[1][bp.node], xdot_[2][bp.node]);
     for (std::size_t c = 0; c < 3; ++c) u_[c][bp.node] = v[static_cast<int>(c)];
   }
+  // Overset: receptors take their donors' values, holes rest.
+  for (auto& c : u_) overset_.interpolate(c, 0.0);
+  overset_.interpolate(p_, 0.0);
   for (auto& c : u_) geo_.layout().exchange(c);
   time_ = t0;
   last_dt_ = 0.0;
@@ -176,7 +193,7 @@ void FlowSolver::add_transposed_stress() {
   const std::size_t n = lay.size();
   for (std::size_t c = 0; c < 3; ++c) stress_source_[c] = total_source_[c];
   for (std::size_t q = 0; q < n; ++q) {
-    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+    if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const Ijk p = lay.ijk(q);
     Eigen::Matrix3d du = Eigen::Matrix3d::Zero();   // du(k, l) = D_l u_k
     Eigen::Vector3d dnu = Eigen::Vector3d::Zero();  // D_l nu
@@ -401,6 +418,12 @@ StepReport FlowSolver::step(double dt_limit) {
       break;
   }
   report_.outer += 1;
+  if (overset_.any()) {
+    FringeBalance fb;
+    projection_->divergence(u_, p_, rc_dt_ / 1.5, &fb);
+    report_.fringe_imbalance = fb.relative();
+    report_.fringe_imbalance_uncorrected = fb.relative_uncorrected();
+  }
   last_converged_ = report_.momentum_residual < settings_.outer_tolerance;
   time_ = inputs_.time;
   last_dt_ = dt;

@@ -19,6 +19,7 @@
 #include "flow/geometry.hpp"
 #include "flow/linear_solver.hpp"
 #include "flow/momentum.hpp"
+#include "flow/overset_rows.hpp"
 #include "flow/projection.hpp"
 #include "io/checkpoint.hpp"
 
@@ -67,6 +68,8 @@ struct FlowSettings {
   /// Fixed for a run, so that the converged spatial operator does not change with the step.
   double rhie_chow_dt = 0.0;
   GridMotion motion;
+  /// Overset grids (used when some block has an Overset patch).
+  OversetSettings overset;
   LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
   LinearSolverSettings pressure{"gmres", "hypre", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
 };
@@ -84,6 +87,10 @@ struct StepReport {
   /// The largest residual other stages reported (report_residual: the turbulence equations),
   /// last outer iteration, relative as the momentum residual is.
   double other_residual = 0.0;
+  /// Overset grids: the inner fringes' net mass flux relative to their through-flow, as the
+  /// continuity equations see it, and before the conservative correction (FringeBalance).
+  double fringe_imbalance = 0.0;
+  double fringe_imbalance_uncorrected = 0.0;
 };
 
 class FlowSolver {
@@ -124,6 +131,9 @@ class FlowSolver {
   double max_index_speed();
 
   const Geometry& geometry() const { return geo_; }
+  /// The overset connectivity of the grid (empty without Overset patches) and its rows.
+  const overset::Connectivity& connectivity() const { return connectivity_; }
+  const OversetRows& overset() const { return overset_; }
   const Layout& layout() const { return geo_.layout(); }
   const BoundaryMap& boundaries() const { return bcs_; }
   const std::array<std::vector<double>, 3>& velocity() const { return u_; }
@@ -161,6 +171,8 @@ class FlowSolver {
   void add_transposed_stress();
   std::string block_name_;
   Geometry geo_;
+  overset::Connectivity connectivity_;
+  OversetRows overset_;
   BoundaryMap bcs_;
   FlowSettings settings_;
   MomentumAssembler momentum_;

@@ -24,7 +24,9 @@ void MomentumAssembler::assemble(const MomentumInputs& in, int c, const Componen
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
     a.begin_row(q);
-    if (bcs_.is_boundary(q)) {
+    if (bcs_.replaced(q)) {  // an overset interpolation (rhs 0) or a hole (u = 0)
+      bcs_.overset()->add_row(q, a);
+    } else if (bcs_.is_boundary(q)) {
       boundary_row(in, c, s, q, a, rhs[q]);
     } else {
       interior_row(in, c, s, q, a, rhs[q]);

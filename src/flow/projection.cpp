@@ -12,8 +12,11 @@ std::size_t uz(long v) {
 }  // namespace
 
 Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
-                       LinearSolverSettings settings)
-    : geo_(geometry), bcs_(boundaries), solver_("pressure", std::move(settings)) {
+                       LinearSolverSettings settings, bool conservative)
+    : geo_(geometry),
+      bcs_(boundaries),
+      solver_("pressure", std::move(settings)),
+      conservative_(conservative) {
   dp_.assign(geo_.layout().size(), 0.0);
   solver_.set_layout(geo_.layout());
   // Without a boundary that fixes the pressure, the correction's interior equations form a
@@ -27,7 +30,7 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
   if (!(lay.max(bcs_.pressure_fixed() ? 1.0 : 0.0) > 0.0)) {
     neumann_only_ = true;
     for (std::size_t q = 0; q < lay.size(); ++q) {
-      if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+      if (!lay.owned(q) || !bcs_.solved(q)) continue;
       pinned_ = static_cast<long>(q);
       break;
     }
@@ -105,6 +108,11 @@ void Projection::build_matrix() {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
     matrix_.begin_row(q);
     const auto ijk = lay.ijk(q);
+    if (bcs_.replaced(q)) {  // p' interpolated from the donors (0 at a hole)
+      RowSink a{&matrix_};
+      bcs_.overset()->add_row(q, a);
+      continue;
+    }
     if (bcs_.is_boundary(q)) {
       const auto& bp = bcs_.points()[uz(bcs_.point_of(q))];
       matrix_.add(static_cast<long>(q), 1.0);
@@ -122,7 +130,7 @@ void Projection::build_matrix() {
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
         const Face kind = face_kind(m);
-        if (kind == Face::Fixed) continue;
+        if (kind == Face::Fixed || kind == Face::Fringe) continue;
         // Interior, open and fixed-Dirichlet faces: the compact face gradient (the boundary
         // point's p' is 0). On a fixed-Dirichlet face the flux responds by
         // a (G'_d(m) / 2 - G'_f) (q's correction cancels q's half of the interpolation term): the
@@ -151,6 +159,7 @@ void Projection::build_matrix() {
 }
 
 Projection::Face Projection::face_kind(std::size_t m) const {
+  if (bcs_.replaced(m)) return conservative_ && bcs_.overset()->inner(m) ? Face::Fringe : Face::Interior;
   if (!bcs_.is_boundary(m)) return Face::Interior;
   const auto& bp = bcs_.point_at(m);
   if (bp.pressure == PressureCondition::Neumann) return Face::Fixed;
@@ -231,7 +240,8 @@ double Projection::extrapolated_gradient(const std::vector<double>& p, std::size
 }
 
 std::vector<double> Projection::divergence(const std::array<std::vector<double>, 3>& u,
-                                           const std::vector<double>& p, double a) const {
+                                           const std::vector<double>& p, double a,
+                                           FringeBalance* balance) const {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   // Nodal fluxes U^d = b^d . u everywhere, central differences of p and the nodal gradients
@@ -245,13 +255,20 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     g.assign(n, 0.0);
     for (std::size_t q = 0; q < n; ++q) {
       f[q] = contravariant(u, d, q);
-      if (bcs_.is_boundary(q)) continue;
+      if (bcs_.is_boundary(q) || (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole))
+        continue;
       for (int l = 0; l < 3; ++l) g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
     }
   }
   std::vector<double> div(n, 0.0);
+  // Per layout block: the net outward flux through the inner fringe faces, its through-flow
+  // (half the sum of the faces' absolute fluxes) and their total face area sum |b_face|; and
+  // the faces themselves (point, area) for the conservative correction.
+  const auto nb = static_cast<std::size_t>(lay.blocks());
+  std::vector<double> net(nb, 0.0), through(nb, 0.0), area(nb, 0.0);
+  std::vector<std::pair<std::size_t, double>> fringe_faces;
   for (std::size_t q = 0; q < n; ++q) {
-    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+    if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const auto ijk = lay.ijk(q);
     for (int d = 0; d < 3; ++d) {
       if (lay.flat(ijk.block, d)) continue;  // its two faces carry the same flux
@@ -261,7 +278,15 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
         const auto m = uz(lay.neighbour(ijk, d, s));
         const double mean = 0.5 * (f[q] + f[m]);
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
-        switch (face_kind(m)) {
+        const Face kind = face_kind(m);
+        switch (kind) {
+          case Face::Fringe:
+            // the donors' interpolated velocity through the face's metrics; the correction
+            // below makes the block's inner fringe faces carry no net flux
+            flux = 0.0;
+            for (int c = 0; c < 3; ++c)
+              flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * u[static_cast<std::size_t>(c)][m];
+            break;
           case Face::Fixed:
             // m's velocity through the face's metrics (the mean of the two nodes', as the
             // interior faces have): a uniform stream then passes every cell unchanged (the
@@ -288,9 +313,44 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             break;
         }
         div[q] += static_cast<double>(s) * flux;
+        if (bcs_.replaced(m) && bcs_.overset()->inner(m)) {
+          const auto b = static_cast<std::size_t>(ijk.block);
+          net[b] += static_cast<double>(s) * flux;
+          through[b] += 0.5 * std::abs(flux);
+          if (kind == Face::Fringe) {
+            double bf = 0.0;
+            for (int c = 0; c < 3; ++c) {
+              const double v = 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]);
+              bf += v * v;
+            }
+            area[b] += std::sqrt(bf);
+            fringe_faces.emplace_back(q, std::sqrt(bf));
+          }
+        }
       }
     }
   }
+  FringeBalance fb;
+  for (std::size_t b = 0; b < nb; ++b) {
+    fb.uncorrected += std::abs(net[b]);
+    fb.through += through[b];
+  }
+  if (conservative_) {
+    // one outward normal velocity per block over its inner fringe faces, -net / area
+    std::vector<double> delta(nb, 0.0);
+    for (std::size_t b = 0; b < nb; ++b)
+      if (area[b] > 0.0) delta[b] = -net[b] / area[b];
+    for (const auto& [q, ar] : fringe_faces) {
+      const double add = delta[static_cast<std::size_t>(lay.ijk(q).block)] * ar;
+      div[q] += add;
+      net[static_cast<std::size_t>(lay.ijk(q).block)] += add;
+    }
+  }
+  for (std::size_t b = 0; b < nb; ++b) fb.net += std::abs(net[b]);
+  fb.uncorrected = lay.sum(fb.uncorrected);
+  fb.net = lay.sum(fb.net);
+  fb.through = lay.sum(fb.through);
+  if (balance) *balance = fb;
   return div;
 }
 
@@ -309,21 +369,21 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
     // its share, and the pinned point's equation follows from the others.
     double net = 0.0, volume = 0.0;
     for (std::size_t q = 0; q < n; ++q) {
-      if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+      if (!lay.owned(q) || !bcs_.solved(q)) continue;
       net += rhs[q];
       volume += geo_.jacobian()[q];
     }
     net = lay.sum(net);
     volume = lay.sum(volume);
     for (std::size_t q = 0; q < n; ++q) {
-      if (lay.owned(q) && !bcs_.is_boundary(q)) rhs[q] -= net / volume * geo_.jacobian()[q];
+      if (lay.owned(q) && bcs_.solved(q)) rhs[q] -= net / volume * geo_.jacobian()[q];
     }
   }
   if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);
   const auto result = solver_.solve(rhs, dp_, intermediate);
   for (std::size_t q = 0; q < n; ++q) {
-    if (!lay.owned(q) || bcs_.is_boundary(q)) continue;
+    if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const Eigen::Vector3d v = nodal_gradient(dp_, q);
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][q] -= a * v[c];
   }
@@ -340,6 +400,9 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
       dv += w[1] * nodal_gradient(dp_, uz(lay.neighbour(ijk, bp.direction, 2 * bp.inward)));
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] -= a * dv[c];
   }
+  // Receptors follow their corrected donors (the momentum rows' interpolation), holes stay 0.
+  if (bcs_.overset() != nullptr)
+    for (auto& c : u) bcs_.overset()->interpolate(c, 0.0);
   for (auto& c : u) lay.exchange(c);
   for (std::size_t q = 0; q < n; ++q) p[q] += dp_[q];
   apply_pressure_boundaries(p, time);

@@ -24,15 +24,31 @@
 
 namespace carena::flow {
 
+/// The mass balance of the overset grids' inner fringes (docs/overset.md), summed over the
+/// blocks: each block's net outward flux through the faces between its active points and its
+/// inner fringe (receptors of holes and of better grids' regions, which enclose no source).
+struct FringeBalance {
+  double net = 0.0;          ///< sum over blocks of |net flux|, as the continuity equations see it
+  double uncorrected = 0.0;  ///< the same before the conservative correction (= net without it)
+  double through = 0.0;      ///< through-flow: half the sum of the faces' absolute fluxes
+  /// net / through (0 without inner fringes).
+  double relative() const { return through > 0.0 ? net / through : 0.0; }
+  double relative_uncorrected() const { return through > 0.0 ? uncorrected / through : 0.0; }
+};
+
 class Projection {
  public:
+  /// `conservative`: the overset inner fringe faces carry fixed, mass-balanced fluxes
+  /// (OversetSettings::conservative).
   Projection(const Geometry& geometry, const BoundaryMap& boundaries,
-             LinearSolverSettings settings);
+             LinearSolverSettings settings, bool conservative = false);
 
   /// Continuity residual sum_d (U_face+ - U_face-) at every interior point (0 elsewhere), with the
-  /// momentum-interpolated face fluxes of (u, p) and factor a.
+  /// momentum-interpolated face fluxes of (u, p) and factor a; the overset fringes' mass balance
+  /// into `balance` when given.
   std::vector<double> divergence(const std::array<std::vector<double>, 3>& u,
-                                 const std::vector<double>& p, double a) const;
+                                 const std::vector<double>& p, double a,
+                                 FringeBalance* balance = nullptr) const;
   /// Where no boundary fixes the pressure and some extrapolated points have a zero-gradient
   /// pressure (an outflow in the sense of Ferziger & Peric 2002, 8.10), the continuity equations
   /// are only compatible when the boundary fluxes balance: adds one normal velocity delta to
@@ -62,7 +78,9 @@ class Projection {
   /// FixedDirichlet (imposed velocity, imposed pressure: momentum interpolation with m's
   /// one-sided nodal gradient) or Open (extrapolated velocity, imposed pressure: momentum
   /// interpolation with m's gradient extrapolated as its velocity is).
-  enum class Face { Interior, Fixed, FixedDirichlet, Open };
+  /// Fringe: an overset inner fringe receptor in conservative mode (the donors' interpolated
+  /// velocity through the face metrics plus the block's mass-balance correction; closed to p').
+  enum class Face { Interior, Fixed, FixedDirichlet, Open, Fringe };
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).
   Eigen::Vector3d nodal_gradient(const std::vector<double>& p, std::size_t r) const;
@@ -94,6 +112,7 @@ class Projection {
   LinearSolver solver_;
   std::vector<double> dp_;
   long pinned_ = -1;
+  bool conservative_ = false;
   bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
 };

@@ -71,6 +71,10 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
     a.begin_row(q);
+    if (bcs_.replaced(q)) {  // an overset interpolation (rhs 0) or a hole (phi = 0)
+      bcs_.overset()->add_row(q, a);
+      continue;
+    }
     const long b = bcs_.point_of(q);
     if (b >= 0) {
       const Point& pt = point_[uz(b)];

@@ -86,7 +86,8 @@ StretchSide stretch_side_from_string(const std::string& name) {
   if (name == "start" || name == "min") return StretchSide::Start;
   if (name == "end" || name == "max") return StretchSide::End;
   if (name == "both") return StretchSide::Both;
-  const std::vector<std::string> valid{"start", "end", "both"};
+  if (name == "centre" || name == "center") return StretchSide::Centre;
+  const std::vector<std::string> valid{"start", "end", "both", "centre"};
   throw Error("unknown stretching side '" + name + "'" + did_you_mean(name, valid) +
               "; valid: " + join(valid, ", "));
 }
@@ -124,6 +125,17 @@ std::vector<double> distribution(int n, double length, const Stretching& st) {
   if (st.kind == StretchKind::Uniform) {
     std::vector<double> x(cells + 1);
     for (std::size_t m = 0; m <= cells; ++m) x[m] = length * static_cast<double>(m) / (n - 1);
+    x.back() = length;
+    return x;
+  }
+  if (st.side == StretchSide::Centre) {
+    // two halves, each clustered toward the middle point
+    if (n % 2 == 0)
+      throw Error(fmt::format("clustering at the centre needs an odd number of points, not {}", n));
+    const int half = (n + 1) / 2;
+    const auto a = distribution(half, 0.5 * length, {st.kind, StretchSide::End, st.first_spacing});
+    std::vector<double> x(a);
+    for (std::size_t m = 1; m < a.size(); ++m) x.push_back(length - a[a.size() - 1 - m]);
     x.back() = length;
     return x;
   }

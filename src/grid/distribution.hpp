@@ -10,8 +10,9 @@
 namespace carena::grid {
 
 enum class StretchKind { Uniform, Tanh, Geometric };
-/// Where the points cluster: at the start (s = 0), at the end, or at both ends.
-enum class StretchSide { Start, End, Both };
+/// Where the points cluster: at the start (s = 0), at the end, at both ends, or at the middle
+/// (an odd number of points; a background grid around a body).
+enum class StretchSide { Start, End, Both, Centre };
 
 StretchKind stretch_kind_from_string(const std::string& name);
 StretchSide stretch_side_from_string(const std::string& name);

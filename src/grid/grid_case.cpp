@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "core/case.hpp"
@@ -18,7 +19,7 @@ namespace carena::grid {
 namespace {
 
 const std::vector<std::string> kStretch{"uniform", "tanh", "geometric"};
-const std::vector<std::string> kSide{"start", "end", "both"};
+const std::vector<std::string> kSide{"start", "end", "both", "centre"};
 
 SectionSchema& add_axis(SectionSchema& s, const std::string& a, double lo, double hi, int n) {
   return s.add(KeySpec::reals(a, {lo, hi}, "m", a + " range [min, max]").length(2))
@@ -50,8 +51,9 @@ const bool declared =
         SectionSchema("grid",
                       "Grid generation: `carena run` with [case] job = \"grid\", or "
                       "`carena grid generate`.")
-            .add(KeySpec::string("type", "box", "generator")
-                     .choices({"box", "ogrid", "foil", "annulus", "plate"}))
+            .add(KeySpec::string("type", "box",
+                                 "generator; \"overset\": the blocks of [[grid.component]]")
+                     .choices({"box", "ogrid", "foil", "annulus", "plate", "overset"}))
             .add(KeySpec::real("min_scaled_jacobian", 1e-6, "-",
                                "points or cells with a scaled Jacobian at or below this are "
                                "invalid")
@@ -158,6 +160,38 @@ const bool declared =
                      .choices(boundary_kind_names()))
             .add(KeySpec::string("ends", "overset", "kind of the two end faces")
                      .choices(boundary_kind_names())));
+
+const std::vector<std::string> kGenerators{"box", "ogrid", "foil", "annulus", "plate"};
+
+// [[grid.component]]: one block of an overset grid system, with its generator's keys in a
+// sub-section [grid.component.<type>] (the same keys as [grid.<type>]).
+const bool components_declared = [] {
+  auto& r = SchemaRegistry::instance();
+  r.add(SectionSchema("grid.component",
+                      "One block of an overset grid system ([grid] type = \"overset\"), in "
+                      "order; its generator's keys go in [grid.component.<type>], as in "
+                      "[grid.<type>].",
+                      true)
+            .add(KeySpec::string("name", "", "block name (unique; required)"))
+            .add(KeySpec::string("type", "box", "generator").choices(kGenerators))
+            .add(KeySpec::integer("priority", 0,
+                                  "overset rank: a higher priority wins a point (background 0, "
+                                  "refinement boxes 1, body grids 2, ...)")
+                     .range(0, 1000))
+            .add(KeySpec::integer("group", -1,
+                                  "blocks that move together share a group (-1: its own)")
+                     .range(-1, 100000))
+            .add(KeySpec::strings("overset_patches", {},
+                                  "patches of the generated block that become overset outer "
+                                  "boundaries (e.g. an O-grid's \"farfield\")")));
+  for (const auto& type : kGenerators) {
+    const SectionSchema* base = r.find("grid." + type);
+    SectionSchema copy("grid.component." + type, base->doc());
+    for (const auto& k : base->keys()) copy.add(k);
+    r.add(std::move(copy));
+  }
+  return true;
+}();
 
 Stretching stretching(const Section& s, const std::string& suffix) {
   Stretching st;
@@ -323,18 +357,64 @@ GridSpec read_grid_spec(Case& config) {
   GridSpec spec;
   spec.type = g.string("type");
   spec.quality.min_scaled_jacobian = g.real("min_scaled_jacobian");
+  if (spec.type == "overset") {
+    const auto components = config.list("grid.component");
+    if (components.size() < 2)
+      g.fail("type", fmt::format("an overset grid system needs two or more [[grid.component]] "
+                                 "sections; the case has {}",
+                                 components.size()));
+    std::vector<std::string> names;
+    for (const Section& c : components) {
+      const std::string name = c.string("name");
+      if (name.empty()) c.fail("name", "every [[grid.component]] needs a name");
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        c.fail("name", "'" + name + "' names another component already");
+      names.push_back(name);
+      spec.priority.push_back(c.integer32("priority"));
+      const int group = c.integer32("group");
+      spec.group.push_back(group >= 0 ? group : 100000 + static_cast<int>(spec.group.size()));
+    }
+  }
   return spec;
 }
 
+namespace {
+Block make_block(const std::string& type, const Section& s) {
+  if (type == "box") return make_box(s);
+  if (type == "ogrid") return make_ogrid(s);
+  if (type == "foil") return make_foil(s);
+  if (type == "annulus") return make_annulus(s);
+  return make_plate(s);
+}
+}  // namespace
+
 Grid generate_grid(Case& config) {
   const GridSpec spec = read_grid_spec(config);
-  Section s = config.section("grid." + spec.type);
   Grid grid;
-  if (spec.type == "box") grid.blocks.push_back(make_box(s));
-  if (spec.type == "ogrid") grid.blocks.push_back(make_ogrid(s));
-  if (spec.type == "foil") grid.blocks.push_back(make_foil(s));
-  if (spec.type == "annulus") grid.blocks.push_back(make_annulus(s));
-  if (spec.type == "plate") grid.blocks.push_back(make_plate(s));
+  if (spec.type != "overset") {
+    grid.blocks.push_back(make_block(spec.type, config.section("grid." + spec.type)));
+    return grid;
+  }
+  for (const Section& c : config.list("grid.component")) {
+    const std::string type = c.string("type");
+    Block b = make_block(type, c.sub(type));
+    b.set_name(c.string("name"));
+    for (const std::string& patch : c.strings("overset_patches")) {
+      bool found = false;
+      for (auto& p : b.patches()) {
+        if (p.name != patch) continue;
+        p.kind = BoundaryKind::Overset;
+        found = true;
+      }
+      if (!found) {
+        std::string have;
+        for (const auto& p : b.patches()) have += (have.empty() ? "" : ", ") + p.name;
+        c.fail("overset_patches", "the " + type + " block has no patch '" + patch +
+                                      "' (its patches: " + have + ")");
+      }
+    }
+    grid.blocks.push_back(std::move(b));
+  }
   return grid;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "grid/block.hpp"
 #include "grid/quality.hpp"
@@ -19,6 +20,8 @@ namespace carena::grid {
 struct GridSpec {
   std::string type;  ///< "box", "ogrid", "foil" or "annulus"
   QualityOptions quality;
+  /// "overset": each [[grid.component]]'s priority and group (own groups numbered from 100000).
+  std::vector<int> priority, group;
 };
 
 /// Reads [grid] and its generator's sub-section; bad values throw carena::InputError naming the

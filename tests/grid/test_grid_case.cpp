@@ -74,5 +74,60 @@ TEST(GridCase, BadValuesNameFileLineAndKey) {
   EXPECT_THROW(from_text("[grid]\ntype = \"sphere\"\n"), InputError);
 }
 
+const char* kOverset =
+    "[grid]\ntype = \"overset\"\n"
+    "[[grid.component]]\nname = \"background\"\ntype = \"box\"\n"
+    "[grid.component.box]\nx = [-4.0, 4.0]\nni = 41\nstretch_x = \"geometric\"\n"
+    "side_x = \"centre\"\nfirst_x = 0.1\ny = [-4.0, 4.0]\nnj = 33\nz = [0.0, 0.1]\n"
+    "[[grid.component]]\nname = \"body\"\ntype = \"ogrid\"\npriority = 2\n"
+    "overset_patches = [\"farfield\"]\n"
+    "[grid.component.ogrid]\nouter_radius = 1.5\nni = 33\nnj = 9\nfirst_spacing = 0.02\n"
+    "span = 0.1\n";
+
+TEST(GridCase, OversetComponentsInOrderWithTheirRanks) {
+  const Grid g = from_text(kOverset);
+  ASSERT_EQ(g.blocks.size(), 2u);
+  EXPECT_EQ(g.blocks[0].name(), "background");
+  EXPECT_EQ(g.blocks[1].name(), "body");
+  // the O-grid's far field became an overset boundary, its wall stayed
+  std::size_t overset = 0, walls = 0;
+  for (const auto& p : g.blocks[1].patches()) {
+    overset += p.kind == BoundaryKind::Overset;
+    walls += p.kind == BoundaryKind::Wall;
+  }
+  EXPECT_EQ(overset, 1u);
+  EXPECT_EQ(walls, 1u);
+  // clustered at the centre: the two middle cells have the first spacing, the ends are coarser
+  const auto& b = g.blocks[0];
+  EXPECT_NEAR(b.point(20, 0, 0).x(), 0.0, 1e-12);
+  EXPECT_NEAR(b.point(21, 0, 0).x() - b.point(20, 0, 0).x(), 0.1, 1e-12);
+  EXPECT_NEAR(b.point(20, 0, 0).x() - b.point(19, 0, 0).x(), 0.1, 1e-12);
+  EXPECT_GT(b.point(40, 0, 0).x() - b.point(39, 0, 0).x(), 0.2);
+  Case c = Case::from_string(std::string("[case]\njob = \"grid\"\n") + kOverset, "test.toml");
+  const GridSpec spec = read_grid_spec(c);
+  EXPECT_EQ(spec.priority, (std::vector<int>{0, 2}));
+  EXPECT_NE(spec.group[0], spec.group[1]);
+}
+
+TEST(GridCase, OversetComponentErrorsNameTheKey) {
+  std::string text = kOverset;
+  std::string e = error_of(text.substr(0, text.find("[[grid.component]]\nname = \"body\"")));
+  EXPECT_NE(e.find("two or more [[grid.component]]"), std::string::npos) << e;
+  std::string dup = text;
+  dup.replace(dup.find("\"body\""), 6, "\"background\"");
+  e = error_of(dup);
+  EXPECT_NE(e.find("grid.component.name"), std::string::npos) << e;
+  EXPECT_NE(e.find("names another component"), std::string::npos) << e;
+  std::string patch = text;
+  patch.replace(patch.find("[\"farfield\"]"), 12, "[\"outer\"]");
+  e = error_of(patch);
+  EXPECT_NE(e.find("grid.component.overset_patches"), std::string::npos) << e;
+  EXPECT_NE(e.find("cylinder, farfield"), std::string::npos) << e;
+  std::string even = text;
+  even.replace(even.find("ni = 41"), 7, "ni = 40");
+  e = error_of(even);
+  EXPECT_NE(e.find("odd number of points"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace carena::grid

@@ -1,0 +1,46 @@
+#include "flow/overset_report.hpp"
+
+#include <algorithm>
+
+#include "core/log.hpp"
+
+namespace carena::flow {
+
+void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_csv) {
+  const overset::Connectivity& con = solver.connectivity();
+  const OversetRows& rows = solver.overset();
+  if (!ctx.writer) return;
+  log().info("overset connectivity ({:.3f} s):\n{}", con.stats.seconds_total, con.summary());
+  if (!con.orphans.empty())
+    log().warn("{} orphan point(s) take the mean of their active neighbours; see {}",
+               con.orphans.size(), (ctx.output / "overset" / "orphans.csv").string());
+  if (write_csv) con.write_csv(ctx.output / "overset");
+  ctx.summary.set("overset_receptors", static_cast<double>(rows.receptors()), "-",
+                  "fringe points interpolated from donor cells");
+  ctx.summary.set("overset_orphans", static_cast<double>(rows.orphans()), "-",
+                  "fringe points without a donor (averaged from active neighbours)");
+  ctx.summary.set("overset_holes", static_cast<double>(rows.holes()), "-",
+                  "points cut out (inside bodies or not needed)");
+  ctx.summary.set("overset_assembly_seconds", con.stats.seconds_total, "s",
+                  "wall time of the domain connectivity");
+}
+
+void FringeHistory::add(const StepReport& r) {
+  max_ = std::max(max_, r.fringe_imbalance);
+  max_uncorrected_ = std::max(max_uncorrected_, r.fringe_imbalance_uncorrected);
+  sum_ += r.fringe_imbalance;
+  ++steps_;
+}
+
+void FringeHistory::report(Summary& summary) const {
+  summary.set("fringe_imbalance_max", max_, "-",
+              "largest net mass flux through the inner fringes over their through-flow, as the "
+              "continuity equations see it");
+  summary.set("fringe_imbalance_mean", steps_ > 0 ? sum_ / static_cast<double>(steps_) : 0.0, "-",
+              "its mean over the steps");
+  summary.set("fringe_imbalance_uncorrected_max", max_uncorrected_, "-",
+              "the largest imbalance of the interpolated fluxes before the conservative "
+              "correction (equal to fringe_imbalance_max without it)");
+}
+
+}  // namespace carena::flow

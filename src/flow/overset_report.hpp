@@ -1,0 +1,28 @@
+// What the flow job reports of an overset grid system (docs/overset.md): the connectivity
+// (log summary, orphan report, receptors.csv and orphans.csv, counts in summary.json) and the
+// inner fringes' mass imbalance over the run.
+#pragma once
+
+#include "core/job.hpp"
+#include "core/summary.hpp"
+#include "flow/flow_solver.hpp"
+
+namespace carena::flow {
+
+/// Logs the connectivity's per-block counts and its orphans (a warning), writes its CSV lists
+/// into <output>/overset when `write_csv`, and puts the counts into summary.json.
+void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_csv);
+
+/// The fringe mass imbalance of every step (StepReport::fringe_imbalance).
+class FringeHistory {
+ public:
+  void add(const StepReport& r);
+  /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json.
+  void report(Summary& summary) const;
+
+ private:
+  double max_ = 0.0, sum_ = 0.0, max_uncorrected_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace carena::flow

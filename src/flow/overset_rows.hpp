@@ -1,0 +1,91 @@
+// The overset coupling of the flow solver (issue 7, sections 2 and 3; docs/overset.md): the
+// assembler's connectivity (carena::overset::Connectivity) mapped onto the solver's stored
+// points. Every stored point is active (its discretized equations are solved), interpolated (a
+// receptor: phi_r - sum_n w_n phi_n = 0 over its donor cell's 8 nodes; an orphan: phi_o minus
+// the mean of its active neighbours) or a hole (phi frozen). The interpolation rows replace the
+// discretized equations in the momentum, pressure and scalar matrices, so the solves converge
+// across grids; interpolate() is the same relation applied explicitly (after the velocity
+// correction). One process: every donor must be stored on this rank.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "flow/layout.hpp"
+#include "flow/transport_stencil.hpp"
+#include "grid/block.hpp"
+#include "overset/assembler.hpp"
+#include "overset/connectivity.hpp"
+
+namespace carena::flow {
+
+/// The case file's [flow.overset] and the blocks' overset ranks.
+struct OversetSettings {
+  overset::AssemblyOptions assembly;
+  /// Mass-conserving fringes: the faces between a grid's active points and its inner fringe
+  /// (receptors of a hole or of an overlap with a better grid) carry the interpolated velocity's
+  /// flux plus one correction per grid that makes their net flux zero; the pressure correction
+  /// sees them as closed (docs/overset.md). Off: every fringe face is coupled implicitly.
+  bool conservative = false;
+  /// Per grid block (empty: every block 0): a higher priority wins a point.
+  std::vector<int> priority;
+  /// Per grid block (empty: each block its own): blocks that move together.
+  std::vector<int> group;
+};
+
+enum class OversetRole : char { Active = 0, Interpolated = 1, Hole = 2 };
+
+class OversetRows {
+ public:
+  OversetRows() = default;
+  /// Maps `con` (assembled from the grid's blocks in their order) onto the layout's stored
+  /// points. Throws carena::Error when a donor is not stored here (another rank's block).
+  OversetRows(const grid::Grid& grid, const Layout& layout, const overset::Connectivity& con);
+
+  bool any() const { return !role_.empty(); }
+  OversetRole role(std::size_t q) const {
+    return role_.empty() ? OversetRole::Active : static_cast<OversetRole>(role_[q]);
+  }
+  /// Whether q's row is an interpolation or a frozen value rather than its equation.
+  bool replaced(std::size_t q) const { return !role_.empty() && role_[q] != 0; }
+  /// A receptor of an inner fringe (around a hole or a better grid's region), whose faces with
+  /// active points close the grid's active region on the inside.
+  bool inner(std::size_t q) const { return !inner_.empty() && inner_[q] != 0; }
+  /// The row of a replaced point: 1 at q and -w at its donors (interpolated), 1 at q (hole).
+  void add_row(std::size_t q, RowSink& a) const;
+  /// phi at every interpolated point from its donors (repeated while donors are themselves
+  /// interpolated, to 1e-14 of the field's scale), `hole_value` at holes (NaN: left as is).
+  void interpolate(std::vector<double>& phi, double hole_value) const;
+  /// iblank per stored point: 1 active, 0 hole, -1 interpolated.
+  int iblank(std::size_t q) const {
+    return role_.empty() ? 1 : role_[q] == 0 ? 1 : role_[q] == 2 ? 0 : -1;
+  }
+  std::size_t receptors() const { return receptors_; }
+  std::size_t orphans() const { return orphans_; }
+  std::size_t holes() const { return holes_; }
+
+ private:
+  struct Row {
+    std::size_t point = 0;
+    std::vector<std::size_t> donors;
+    std::vector<double> weights;
+  };
+  std::vector<char> role_, inner_;
+  std::vector<Row> rows_;
+  std::vector<long> row_of_;  ///< per stored point: index into rows_ (-1: none)
+  std::size_t receptors_ = 0, orphans_ = 0, holes_ = 0;
+  bool chained_ = false;  ///< some donor is itself interpolated
+};
+
+/// The overset views of a grid's blocks (Wall patches close bodies, Overset patches are outer
+/// fringes), with the settings' priorities and groups; throws carena::Error for a priority or
+/// group list of the wrong length.
+std::vector<overset::BlockView> overset_views(const grid::Grid& grid,
+                                              const OversetSettings& settings);
+
+/// Whether some block has an Overset patch.
+bool has_overset_patches(const grid::Grid& grid);
+
+}  // namespace carena::flow

@@ -1,0 +1,213 @@
+// The overset coupling of the flow solver (flow::OversetRows, unit): the interpolation rows of
+// a one-cell-thick system, a uniform stream carried exactly across overlapping curvilinear
+// grids, the fringe mass balance with and without the conservative correction, and the
+// set-up errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../overset/grids.hpp"
+#include "core/error.hpp"
+#include "flow/flow_solver.hpp"
+#include "mms_solution.hpp"
+#include "overset_grids.hpp"
+
+namespace carena::flow {
+namespace {
+
+/// A cylinder O-grid (r 0.5 to 1.5) in a Cartesian background, both one cell thick (their k
+/// faces periodic, as the flow job makes them).
+grid::Grid cylinder_in_background() {
+  grid::Grid g;
+  g.blocks.push_back(overset::testing::box_block("background", -4, 4, 41, -4, 4, 41, 0, 0.1, 2));
+  g.blocks.push_back(
+      overset::testing::ogrid_block("cylinder", 0, 0, 0.5, 1.5, 49, 17, 0, 0.1, 2, 1.1));
+  for (auto& b : g.blocks) {
+    auto& ps = b.patches();
+    ps.erase(std::remove_if(ps.begin(), ps.end(),
+                            [](const grid::Patch& p) {
+                              return p.face == grid::Face::KMin || p.face == grid::Face::KMax;
+                            }),
+             ps.end());
+    b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+    b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  }
+  // the background's sides (unnamed by box_block) and the O-grid's faces
+  for (auto f : {grid::Face::IMin, grid::Face::IMax, grid::Face::JMin, grid::Face::JMax})
+    g.blocks[0].set_face(f, grid::BoundaryKind::FarField, "farfield");
+  g.blocks[1].set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
+  g.blocks[1].set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+  return g;
+}
+
+TEST(OversetFlow, RowsOfAOneCellThickSystemInterpolateLinearFieldsExactly) {
+  const grid::Grid g = cylinder_in_background();
+  const Layout lay(g);
+  OversetSettings s;
+  s.priority = {0, 1};
+  overset::Assembler assembler;
+  const overset::Connectivity con = assembler.assemble(overset_views(g, s));
+  ASSERT_EQ(con.stats.orphans, 0u) << con.summary();
+  const OversetRows rows(g, lay, con);
+  // the two k planes of a one-cell-thick grid are one stored plane: each receptor once
+  EXPECT_EQ(2 * rows.receptors(), con.receptors.size());
+  EXPECT_GT(rows.holes(), 0u);
+  // a linear field, interpolated at the receptors, is reproduced; holes take the given value
+  const auto f = [](const Eigen::Vector3d& x) { return 0.3 + 1.7 * x.x() - 0.9 * x.y(); };
+  const Geometry geo(g, Layout(g));
+  std::vector<double> phi(lay.size()), exact(lay.size());
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    exact[q] = f(geo.point(q));
+    phi[q] = rows.replaced(q) ? 1e3 : exact[q];
+  }
+  rows.interpolate(phi, -7.0);
+  std::size_t interpolated = 0;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (rows.role(q) == OversetRole::Hole) {
+      EXPECT_EQ(phi[q], -7.0);
+    } else {
+      EXPECT_NEAR(phi[q], exact[q], 1e-11) << "point " << q;
+    }
+    interpolated += rows.role(q) == OversetRole::Interpolated;
+    EXPECT_EQ(rows.iblank(q), rows.role(q) == OversetRole::Active        ? 1
+                              : rows.role(q) == OversetRole::Hole        ? 0
+                                                                         : -1);
+  }
+  EXPECT_EQ(interpolated, rows.receptors());
+  // the matrix row of a receptor: 1 on the diagonal, weights summing to one off it
+  SparseRows m(lay.size());
+  RowSink a{&m};
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    m.begin_row(q);
+    if (rows.replaced(q)) {
+      rows.add_row(q, a);
+    } else {
+      a.add(static_cast<long>(q), 1.0);
+    }
+  }
+  m.finish();
+  std::vector<double> r;
+  m.multiply(exact, r);
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (rows.role(q) == OversetRole::Interpolated) {
+      EXPECT_NEAR(r[q], 0.0, 1e-11);
+    }
+  }
+}
+
+/// A skewed cube with the rotated, warped box inside it; u = U and p = 0 imposed on the cube.
+std::unique_ptr<FlowSolver> stream(const Eigen::Vector3d& u, bool conservative, int steps,
+                                   std::vector<StepReport>* reports = nullptr) {
+  grid::Grid g;
+  g.blocks.push_back(test::skewed_cube(13));
+  g.blocks.push_back(test::rotated_box("box", 13, 0.5, {0.58, 0.52, 0.56}));
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [u](const Eigen::Vector3d&, double) { return u; };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.05;
+  s.max_outer = 20;
+  s.outer_tolerance = 1e-8;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.overset.priority = {0, 1};
+  s.overset.conservative = conservative;
+  auto solver = std::make_unique<FlowSolver>(g, std::vector{bc}, s);
+  solver->set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
+  for (int k = 0; k < steps; ++k) {
+    const StepReport r = solver->step();
+    if (reports) reports->push_back(r);
+  }
+  return solver;
+}
+
+TEST(OversetFlow, UniformStreamCrossesOverlappingCurvilinearGridsUnchanged) {
+  // The discrete equations hold a uniform stream exactly on every grid (GCL), and the
+  // trilinear rows reproduce it: any error would come from the coupling.
+  const Eigen::Vector3d u(1.0, 0.4, -0.3);
+  const auto solver = stream(u, false, 3);
+  double du = 0.0, p = 0.0;
+  for (std::size_t q = 0; q < solver->layout().size(); ++q) {
+    if (solver->overset().role(q) == OversetRole::Hole) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      du = std::max(du, std::abs(solver->velocity()[c][q] - u[static_cast<int>(c)]));
+    p = std::max(p, std::abs(solver->pressure()[q]));
+  }
+  EXPECT_LT(du, 1e-10);
+  EXPECT_LT(p, 1e-10);
+  EXPECT_GT(solver->overset().receptors(), 0u);
+  EXPECT_EQ(solver->overset().orphans(), 0u);
+}
+
+TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
+  // A non-uniform flow (the manufactured field at t = 0 as the start, a uniform inflow on the
+  // faces): the interpolated fluxes through the cube's inner fringe do not balance by
+  // themselves; with the correction the continuity equations see a balance to round-off.
+  const test::Manufactured mm;
+  for (const bool conservative : {false, true}) {
+    grid::Grid g;
+    g.blocks.push_back(test::skewed_cube(13));
+    g.blocks.push_back(test::rotated_box("box", 13, 0.5, {0.58, 0.52, 0.56}));
+    BoundaryCondition bc;
+    bc.patch = "mms";
+    bc.kind = grid::BoundaryKind::Inflow;
+    bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
+    bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
+    bc.pressure_condition = PressureCondition::Dirichlet;
+    FlowSettings s;
+    s.nu = mm.nu;
+    s.dt = 0.05;
+    s.max_outer = 30;
+    s.outer_tolerance = 1e-6;
+    s.momentum.rtol = 1e-12;
+    s.pressure.rtol = 1e-12;
+    s.overset.priority = {0, 1};
+    s.overset.conservative = conservative;
+    FlowSolver solver(g, std::vector{bc}, s);
+    solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
+                       [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); },
+                       0.0);
+    solver.set_source_function(
+        [mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+    StepReport r;
+    for (int k = 0; k < 2; ++k) r = solver.step();
+    // the interpolation's own imbalance: second order, 1.3e-2 of the through-flow here
+    EXPECT_GT(r.fringe_imbalance_uncorrected, 1e-3);
+    if (conservative) {
+      EXPECT_LT(r.fringe_imbalance, 1e-12);
+    } else {
+      EXPECT_EQ(r.fringe_imbalance, r.fringe_imbalance_uncorrected);
+    }
+    // before the last projection of a step converged to 1e-6: the fluxes the balance is
+    // computed from satisfy continuity
+    EXPECT_LT(r.continuity_residual, 1e-6);
+    std::printf("conservative %d: fringe imbalance %.3e, uncorrected %.3e\n", conservative ? 1 : 0,
+                r.fringe_imbalance, r.fringe_imbalance_uncorrected);
+  }
+}
+
+TEST(OversetFlow, SetUpErrors) {
+  grid::Grid g;
+  g.blocks.push_back(test::skewed_cube(9));
+  g.blocks.push_back(test::rotated_box("box", 9, 0.5, {0.58, 0.52, 0.56}));
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  FlowSettings s;
+  s.overset.assembly.fringe_depth = 1;
+  try {
+    FlowSolver solver(g, std::vector{bc}, s);
+    FAIL() << "a fringe depth of 1 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fringe depth 1"), std::string::npos) << e.what();
+  }
+  s.overset.assembly.fringe_depth = 2;
+  s.overset.priority = {0, 1, 2};
+  EXPECT_THROW(FlowSolver(g, std::vector{bc}, s), Error);
+}
+
+}  // namespace
+}  // namespace carena::flow

@@ -1,0 +1,136 @@
+// Method of manufactured solutions on two overlapping curvilinear grids (issue 7, validation):
+// the unsteady 3D solution of mms_solution.hpp on the skewed, stretched cube (exact velocity and
+// pressure on its faces) with a warped box inside it, rotated 0.5 rad about z and 0.3 rad about
+// x and shifted off the centre, whose faces are overset boundaries (priority over the cube).
+// Three grid pairs refined together, dt proportional to h, to t = 0.2: the observed order of the
+// velocity error over the active points of both grids must be at least 1.8 (L2 and Linf), as
+// issue 7 asks; the pressure is reported. The interpolation at the fringes is trilinear (second
+// order), so a lower order would point at the coupling, not at the single-grid scheme (which
+// reaches 1.9 and more, test_mms.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "flow/flow_solver.hpp"
+#include "mms_solution.hpp"
+#include "overset_grids.hpp"
+
+namespace carena::flow {
+namespace {
+
+using test::Manufactured;
+
+struct Errors {
+  double u_l2 = 0.0, u_inf = 0.0, p_l2 = 0.0, p_inf = 0.0;
+  std::size_t receptors = 0, orphans = 0, cube_receptors = 0;
+};
+
+bool full() {
+  const char* v = std::getenv("CARENA_VALIDATE_FULL");
+  return v && std::strcmp(v, "1") == 0;
+}
+
+/// The cube of n^3 points with the box of m^3 points (side 0.5) inside it.
+grid::Grid overlapping(int n, int m) {
+  grid::Grid g;
+  g.blocks.push_back(test::skewed_cube(n));
+  g.blocks.push_back(test::rotated_box("box", m, 0.5, {0.58, 0.52, 0.56}));
+  return g;
+}
+
+Errors run(int n, int m, bool conservative) {
+  const Manufactured mm;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
+  bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  FlowSettings s;
+  s.nu = mm.nu;
+  s.dt = 0.05 * 8.0 / (n - 1);
+  s.max_outer = 40;
+  s.outer_tolerance = 1e-6;
+  s.momentum.rtol = 1e-12;
+  s.pressure.rtol = 1e-12;
+  s.overset.priority = {0, 1};
+  s.overset.conservative = conservative;
+  FlowSolver solver(overlapping(n, m), std::vector{bc}, s);
+  solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
+                     [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
+  solver.set_source_function(
+      [mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+  double imbalance = 0.0;
+  while (solver.time() < 0.2 * (1.0 - 1e-12)) {
+    const auto r = solver.step(0.2 - solver.time());
+    imbalance = std::max(imbalance, r.fringe_imbalance);
+    if (std::getenv("CARENA_MMS_TRACE")) {
+      std::printf("step %ld outer %d res %.2e div %.2e imbalance %.2e (uncorrected %.2e)\n",
+                  r.step, r.outer, r.momentum_residual, r.continuity_residual, r.fringe_imbalance,
+                  r.fringe_imbalance_uncorrected);
+    }
+  }
+  Errors e;
+  std::size_t count = 0;
+  const auto& lay = solver.layout();
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (!lay.owned(q) || !solver.boundaries().solved(q)) continue;
+    const Eigen::Vector3d x = solver.geometry().point(q);
+    const Eigen::Vector3d ue = mm.velocity(x, solver.time());
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double d = solver.velocity()[c][q] - ue[static_cast<int>(c)];
+      e.u_l2 += d * d;
+      e.u_inf = std::max(e.u_inf, std::abs(d));
+    }
+    const double dp = solver.pressure()[q] - mm.pressure(x, solver.time());
+    e.p_l2 += dp * dp;
+    e.p_inf = std::max(e.p_inf, std::abs(dp));
+    ++count;
+  }
+  e.u_l2 = std::sqrt(e.u_l2 / (3.0 * static_cast<double>(count)));
+  e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
+  e.receptors = solver.overset().receptors();
+  e.orphans = solver.overset().orphans();
+  e.cube_receptors = solver.connectivity().blocks[0].fringe;
+  std::printf(
+      "cube %d^3, box %d^3%s: %zu receptors (%zu in the cube), %zu orphans; u L2 %.3e Linf %.3e  p L2 %.3e Linf "
+      "%.3e; largest fringe imbalance %.2e\n",
+      n, m, conservative ? " (conservative)" : "", e.receptors, e.cube_receptors, e.orphans, e.u_l2, e.u_inf, e.p_l2,
+      e.p_inf, imbalance);
+  if (conservative) {
+    EXPECT_LT(imbalance, 1e-6);
+  }
+  return e;
+}
+
+void order_study(bool conservative) {
+  // cube and box of n^3 points each (the box's cells half the cube's mean size)
+  const std::vector<int> n = full() ? std::vector<int>{13, 17, 25, 33} : std::vector<int>{13, 17, 21};
+  std::vector<Errors> e;
+  for (int k : n) e.push_back(run(k, k, conservative));
+  for (std::size_t g = 1; g < e.size(); ++g) {
+    const double r = std::log(static_cast<double>(n[g] - 1) / (n[g - 1] - 1));
+    const double ul2 = std::log(e[g - 1].u_l2 / e[g].u_l2) / r;
+    const double uinf = std::log(e[g - 1].u_inf / e[g].u_inf) / r;
+    const double pl2 = std::log(e[g - 1].p_l2 / e[g].p_l2) / r;
+    const double pinf = std::log(e[g - 1].p_inf / e[g].p_inf) / r;
+    std::printf("order %d -> %d: u L2 %.2f Linf %.2f  p L2 %.2f Linf %.2f\n", n[g - 1], n[g], ul2,
+                uinf, pl2, pinf);
+    EXPECT_EQ(e[g].orphans, 0u);
+    // the two grids exchange both ways: the cube is blanked where the box is active
+    EXPECT_GT(e[g].cube_receptors, 100u);
+    if (g + 1 == e.size()) {
+      EXPECT_GE(ul2, 1.8);
+      EXPECT_GE(uinf, 1.8);
+    }
+  }
+}
+
+TEST(OversetMms, SpaceOrderOnTwoOverlappingGrids) { order_study(false); }
+
+TEST(OversetMms, SpaceOrderWithTheConservativeCorrection) { order_study(true); }
+
+}  // namespace
+}  // namespace carena::flow
