@@ -280,13 +280,20 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
         const Face kind = face_kind(m);
         switch (kind) {
-          case Face::Fringe:
-            // the donors' interpolated velocity through the face's metrics; the correction
-            // below makes the block's inner fringe faces carry no net flux
+          case Face::Fringe: {
+            // The velocity at the face from the receptor side, extrapolated half a cell from m
+            // and the next point beyond it (second order; both take their donors' values, so
+            // the flux does not respond to p', as the matrix assumes); the correction below
+            // makes the block's inner fringe faces carry no net flux.
+            const long m2 = lay.neighbour(lay.ijk(m), d, s);
             flux = 0.0;
-            for (int c = 0; c < 3; ++c)
-              flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * u[static_cast<std::size_t>(c)][m];
+            for (int c = 0; c < 3; ++c) {
+              const auto& uc = u[static_cast<std::size_t>(c)];
+              const double uf = m2 >= 0 ? 1.5 * uc[m] - 0.5 * uc[uz(m2)] : uc[m];
+              flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * uf;
+            }
             break;
+          }
           case Face::Fixed:
             // m's velocity through the face's metrics (the mean of the two nodes', as the
             // interior faces have): a uniform stream then passes every cell unchanged (the

@@ -78,8 +78,9 @@ class Projection {
   /// FixedDirichlet (imposed velocity, imposed pressure: momentum interpolation with m's
   /// one-sided nodal gradient) or Open (extrapolated velocity, imposed pressure: momentum
   /// interpolation with m's gradient extrapolated as its velocity is).
-  /// Fringe: an overset inner fringe receptor in conservative mode (the donors' interpolated
-  /// velocity through the face metrics plus the block's mass-balance correction; closed to p').
+  /// Fringe: an overset inner fringe receptor in conservative mode (the interior face's flux
+  /// plus the block's mass-balance correction; closed to p', as in Tang, Jones & Sotiropoulos
+  /// 2003, J. Comput. Phys. 191, 567-600).
   enum class Face { Interior, Fixed, FixedDirichlet, Open, Fringe };
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).

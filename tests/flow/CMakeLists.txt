@@ -31,6 +31,11 @@ set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
 carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
   PARTS core grid parallel io forces overset flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
 
+# Cylinder at Re 100 on overset grids (two and three levels) against the single O-grid; the
+# full form runs the shipped cases (about 20 minutes on one core).
+carena_add_gtest(test_overset_cylinder LABELS validation SOURCES test_overset_cylinder.cpp
+  PARTS core grid parallel io forces overset flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+
 # Checkpoint, SIGKILL and --resume of the flow job through the carena executable.
 carena_add_gtest(test_flow_restart LABELS regression SOURCES test_flow_restart.cpp
   PARTS core grid io TIMEOUT 600 ENVIRONMENT ${_flow_env})
