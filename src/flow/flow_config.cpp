@@ -89,9 +89,13 @@ const bool declared = [] {
             .add(KeySpec::real("convective_speed", 1.0, "m/s", "outflow: convection speed")
                      .above(0.0)));
   r.add(SectionSchema("flow.motion",
-                      "Prescribed rigid motion of the whole grid: x(t) = c + V t + R(omega t) "
-                      "(x0 - c); walls move with it, far-field and inflow velocities are the "
-                      "fluid's in the inertial frame")
+                      "Prescribed rigid motion of the whole grid, or of some of its blocks: "
+                      "x(t) = c + V t + R(omega t) (x0 - c); walls move with it, far-field and "
+                      "inflow velocities are the fluid's in the inertial frame")
+            .add(KeySpec::strings("blocks", {},
+                                  "the blocks that move (empty: every block); blocks moving "
+                                  "relative to others need overset grids, which are assembled "
+                                  "again every step"))
             .add(KeySpec::reals("velocity", {0.0, 0.0, 0.0}, "m/s", "translation velocity V")
                      .length(3))
             .add(KeySpec::reals("angular_velocity", {0.0, 0.0, 0.0}, "rad/s",
@@ -375,6 +379,7 @@ FlowCaseSpec read_flow_config(Case& config) {
   spec.settings.motion.velocity = {mv[0], mv[1], mv[2]};
   spec.settings.motion.angular_velocity = {mw[0], mw[1], mw[2]};
   spec.settings.motion.centre = {mc[0], mc[1], mc[2]};
+  spec.moving_blocks = mo.strings("blocks");
   Section ck = config.section("flow.checkpoint");
   spec.checkpoint_interval = ck.integer32("interval");
   spec.checkpoint_keep = ck.integer32("keep_last");

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "flow/boundary.hpp"
@@ -68,6 +69,7 @@ struct FlowCaseSpec {
   int checkpoint_interval = 0;  ///< steps between checkpoints (0: none)
   int checkpoint_keep = 3;      ///< how many checkpoints are kept
   bool write_connectivity = true;  ///< overset: receptors.csv and orphans.csv
+  std::vector<std::string> moving_blocks;  ///< [flow.motion] blocks (empty: every block)
 };
 
 /// Reads and checks the flow sections; throws carena::InputError naming file and line.

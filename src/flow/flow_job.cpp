@@ -419,11 +419,11 @@ class FlowJob : public Job {
     std::vector<io::VtkBlockFields> fields;
     for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
       const auto& block = grid_.blocks[gb];
-      if (spec_.settings.motion.moving()) {
+      if (solver_->moves(static_cast<int>(gb))) {
         grid::Block& pb = placed.blocks[gb];
         for (std::size_t b = 0; b < pb.size(); ++b) {
-          const Eigen::Vector3d x =
-              solver_->moved({block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]});
+          const Eigen::Vector3d x = solver_->moved(
+              {block.coord(0)[b], block.coord(1)[b], block.coord(2)[b]}, static_cast<int>(gb));
           for (int c = 0; c < 3; ++c) pb.coord(c)[b] = x[c];
         }
       }

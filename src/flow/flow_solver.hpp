@@ -6,6 +6,7 @@
 // turbulence or level-set transport can insert their own stage.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <memory>
@@ -68,6 +69,10 @@ struct FlowSettings {
   /// Fixed for a run, so that the converged spatial operator does not change with the step.
   double rhie_chow_dt = 0.0;
   GridMotion motion;
+  /// The grid blocks (by index) the motion moves; empty: every block. Blocks moving relative
+  /// to others need overset grids (assembled again at every step's positions) and may carry
+  /// only walls and overset boundaries.
+  std::vector<int> moving_blocks;
   /// Overset grids (used when some block has an Overset patch).
   OversetSettings overset;
   LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
@@ -134,6 +139,8 @@ class FlowSolver {
   /// The overset connectivity of the grid (empty without Overset patches) and its rows.
   const overset::Connectivity& connectivity() const { return connectivity_; }
   const OversetRows& overset() const { return overset_; }
+  /// Points a moving body uncovered (holes that became receptors or active), over the run.
+  long uncovered_points() const { return uncovered_; }
   const Layout& layout() const { return geo_.layout(); }
   const BoundaryMap& boundaries() const { return bcs_; }
   const std::array<std::vector<double>, 3>& velocity() const { return u_; }
@@ -141,9 +148,16 @@ class FlowSolver {
   double time() const { return time_; }
   long steps() const { return step_; }
   const FlowSettings& settings() const { return settings_; }
-  /// Where a point of the block as built is now (the identity on a static grid).
-  Eigen::Vector3d moved(const Eigen::Vector3d& x0) const {
-    return settings_.motion.moving() ? settings_.motion.position(x0, time_) : x0;
+  /// Where a point of grid block `block` as built is now (the identity on a static grid).
+  Eigen::Vector3d moved(const Eigen::Vector3d& x0, int block = 0) const {
+    return moves(block) ? settings_.motion.position(x0, time_) : x0;
+  }
+  /// Whether the motion moves grid block `block`.
+  bool moves(int block) const {
+    if (!settings_.motion.moving()) return false;
+    if (settings_.moving_blocks.empty()) return true;
+    return std::find(settings_.moving_blocks.begin(), settings_.moving_blocks.end(), block) !=
+           settings_.moving_blocks.end();
   }
   /// A stage's residual for this outer iteration, relative to its first outer iteration of
   /// the step (like the momentum residual): the outer iterations stop only when every
@@ -160,6 +174,9 @@ class FlowSolver {
 
  private:
   void update_contravariant();
+  /// Overset grids moving relative to each other: the connectivity at the current positions,
+  /// the matrices' new patterns, and values for the points a body uncovered.
+  void reassemble();
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
   void place_grid(double t);
   /// Throws carena::NumericalError naming step, outer iteration, block, point (i, j, k),
@@ -173,6 +190,12 @@ class FlowSolver {
   Geometry geo_;
   overset::Connectivity connectivity_;
   OversetRows overset_;
+  overset::Assembler assembler_;
+  /// Relative motion: the grid as built, the same placed where it is now (for the assembly),
+  /// and per stored point whether it moves.
+  grid::Grid built_, placed_;
+  std::vector<char> moving_;
+  long uncovered_ = 0;  ///< points that were holes and are not (relative motion), all steps
   BoundaryMap bcs_;
   FlowSettings settings_;
   MomentumAssembler momentum_;

@@ -95,14 +95,15 @@ Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layou
 }
 
 void Geometry::place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,
-                     const Eigen::Vector3d& origin) {
+                     const Eigen::Vector3d& origin, const std::vector<char>* moving) {
   const std::size_t n = layout_.size();
   if (x0_[0].empty()) {
     x0_ = x_;
     b0_ = b_;
   }
-  rotation_ = rotation;
+  if (moving == nullptr) rotation_ = rotation;
   for (std::size_t q = 0; q < n; ++q) {
+    if (moving != nullptr && (*moving)[q] == 0) continue;
     const Eigen::Vector3d x0(x0_[0][q], x0_[1][q], x0_[2][q]);
     const Eigen::Vector3d x = origin + rotation * (x0 - origin0);
     for (int c = 0; c < 3; ++c) x_[idx(c)][q] = x[c];

@@ -55,10 +55,13 @@ class Geometry {
   /// Places the block rigidly: x = origin + R (x0 - origin0) for the points x0 it was built
   /// with, b^j = R b0^j; J and g^{jl} do not change under a rigid motion, so the discrete GCL
   /// holds at every position and the pressure operator stays as it was built.
+  /// With `moving` (per stored point), only the marked points move (blocks moving relative to
+  /// others, overset); rotation() then stays the identity (the fixed blocks' boundaries keep
+  /// their normals; the moving ones carry only walls and overset boundaries).
   void place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,
-             const Eigen::Vector3d& origin);
-  /// The rotation of the last place() (identity as built): it turns vectors of the built
-  /// block, such as boundary normals, into the current ones.
+             const Eigen::Vector3d& origin, const std::vector<char>* moving = nullptr);
+  /// The rotation of the last place() of the whole grid (identity as built): it turns vectors
+  /// of the built block, such as boundary normals, into the current ones.
   const Eigen::Matrix3d& rotation() const { return rotation_; }
 
  private:

@@ -63,11 +63,16 @@ LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
   PetscSession::ensure();
 }
 
-LinearSolver::~LinearSolver() {
+LinearSolver::~LinearSolver() { reset(); }
+
+void LinearSolver::reset() {
   if (impl_->ksp) KSPDestroy(&impl_->ksp);
   if (impl_->a) MatDestroy(&impl_->a);
   if (impl_->b) VecDestroy(&impl_->b);
   if (impl_->x) VecDestroy(&impl_->x);
+  impl_->ptr.clear();
+  impl_->cols.clear();
+  impl_->rtol = 0.0;
 }
 
 void LinearSolver::set_matrix(const SparseRows& m) {

@@ -45,8 +45,11 @@ class LinearSolver {
   /// are its owned points (a copy's column adds to its owner's). Without a layout (the default)
   /// every row is an unknown. Call before the first set_matrix().
   void set_layout(const Layout& layout) { layout_ = &layout; }
-  /// Sets the matrix (its pattern fixed at the first call).
+  /// Sets the matrix (its pattern fixed at the first call, until reset()).
   void set_matrix(const SparseRows& a);
+  /// Forgets the matrix and the Krylov solver, so that the next set_matrix() may bring a new
+  /// pattern (overset grids whose connectivity changed).
+  void reset();
   /// Solves A x = b; x holds the initial guess on entry (both over the stored points with a
   /// layout; x's copies are exchanged on return). Throws NumericalError on divergence.
   /// `intermediate`: to settings.rtol_intermediate (when set) instead of settings.rtol.

@@ -99,7 +99,7 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
           ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
           ijk[static_cast<std::size_t>(t1)] = w;
           ijk[static_cast<std::size_t>(t2)] = v;
-          s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2])));
+          s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2]), lay.grid_block(blk)));
           // The stored point (periodic planes map back to plane 0).
           const auto q = lay.stored(blk, ijk);
           s.p.push_back(spec.rho * p[q]);
@@ -109,7 +109,9 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
       // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
       // rejects other grids); the fluid lies toward increasing xi^d on a min face.
       const double into_fluid = (max_face ? -1.0 : 1.0) * (d == 1 ? -1.0 : 1.0);
-      total += forces::integrate(s, into_fluid > 0 ? 1 : -1, solver.moved(spec.centre));
+      // the moment centre moves with the body whose wall this is
+      total += forces::integrate(s, into_fluid > 0 ? 1 : -1,
+                                 solver.moved(spec.centre, lay.grid_block(blk)));
     }
   }
   // Over the ranks (collective): each holds its own blocks' walls.
@@ -158,7 +160,8 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
         if (max_face) n = -n;
         const Eigen::Vector3d traction = tau * n;  // on the wall, from the fluid side
         const Eigen::Vector3d shear = traction - traction.dot(n) * n;
-        const Eigen::Vector3d x = solver.moved(block.point(ijk[0], ijk[1], ijk[2]));
+        const Eigen::Vector3d x =
+            solver.moved(block.point(ijk[0], ijk[1], ijk[2]), static_cast<int>(gb));
         mine.insert(mine.end(), {static_cast<double>(first_patch[gb] + pi), x.x(), x.y(), x.z(),
                                  spec.rho * solver.pressure()[q], shear.x(), shear.y(), shear.z()});
       }
