@@ -107,15 +107,7 @@ class FlowJob : public Job {
       decomposition_ = parallel::decompose(grid_, group.size);
       dist = {MPI_COMM_WORLD, decomposition_.rank_of_block};
     }
-    if (spec_.from_generator && grid::read_grid_spec(config).type == "overset") {
-      const grid::GridSpec gs = grid::read_grid_spec(config);
-      spec_.settings.overset.priority = gs.priority;
-      spec_.settings.overset.group = gs.group;
-      if (spec_.turbulence.model != "none")
-        config.section("flow.turbulence")
-            .fail("model", "turbulence models do not run on overset grids yet (their wall "
-                           "distance and gradients stop at the fringes)");
-    }
+    read_overset_case(config, grid_, spec_);
     solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings, dist);
     if (solver_->overset().any()) {
       for (std::size_t q = 0; q < solver_->layout().size(); ++q)
@@ -259,7 +251,7 @@ class FlowJob : public Job {
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
-    if (solver_->overset().any()) fringe_.report(ctx.summary);
+    if (solver_->overset().any()) fringe_.report(ctx.summary, solver_->uncovered_points());
     if (turbulence_) turbulence_->report(ctx.summary);  // collective
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);  // collective

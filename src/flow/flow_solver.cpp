@@ -32,8 +32,16 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
                        FlowSettings settings, const Distribution& distribution)
     : block_name_(names(grid)),
       geo_(grid, Layout(grid, distribution)),
+      assembler_(settings.overset.assembly),
+      // Far fields are classified with U_inf less the grid velocity; blocks moving relative to
+      // others carry no far field (checked below), so the far fields then rest.
       bcs_(grid, geo_, std::move(conditions),
-           [m = settings.motion](const Eigen::Vector3d& x) { return m.point_velocity(x, 0.0); }),
+           settings.moving_blocks.empty()
+               ? std::function<Eigen::Vector3d(const Eigen::Vector3d&)>(
+                     [m = settings.motion](const Eigen::Vector3d& x) {
+                       return m.point_velocity(x, 0.0);
+                     })
+               : std::function<Eigen::Vector3d(const Eigen::Vector3d&)>()),
       settings_(std::move(settings)),
       momentum_(geo_, bcs_) {
   const std::size_t n = geo_.layout().size();
@@ -69,10 +77,39 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       throw Error(fmt::format(
           "flow: overset fringe depth {} is below the 2 layers the solver's stencils need",
           settings_.overset.assembly.fringe_depth));
-    overset::Assembler assembler(settings_.overset.assembly);
-    connectivity_ = assembler.assemble(overset_views(grid, settings_.overset));
+    connectivity_ = assembler_.assemble(overset_views(grid, settings_.overset));
     overset_ = OversetRows(grid, geo_.layout(), connectivity_);
     bcs_.set_overset(&overset_);
+  }
+  if (settings_.motion.moving() && !settings_.moving_blocks.empty()) {
+    const Layout& lay = geo_.layout();
+    for (const int b : settings_.moving_blocks)
+      if (b < 0 || b >= static_cast<int>(grid.blocks.size()))
+        throw Error(fmt::format("flow: moving block {} is not a block of the grid", b));
+    moving_.assign(n, 0);
+    bool all = true;
+    for (std::size_t q = 0; q < n; ++q) {
+      moving_[q] = moves(lay.grid_block(lay.ijk(q).block)) ? 1 : 0;
+      all = all && moving_[q] != 0;
+    }
+    if (!all) {
+      if (!overset_.any())
+        throw Error("flow: [flow.motion] blocks moves some blocks relative to the others, which "
+                    "needs overset grids (blocks '" +
+                    block_name_ + "' have no overset patch)");
+      for (const BoundaryPoint& bp : bcs_.points()) {
+        const auto kind = bcs_.conditions()[static_cast<std::size_t>(bp.condition)].kind;
+        if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall)
+          throw Error("flow: a block that moves relative to the others may carry only walls and "
+                      "overset boundaries; its patch '" +
+                      bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch + "' is a " +
+                      grid::to_string(kind));
+      }
+      built_ = grid;
+      placed_ = grid;
+    } else {
+      moving_.clear();  // the whole grid moves: one rigid motion, no re-assembly
+    }
   }
   projection_ =
       std::make_unique<Projection>(geo_, bcs_, settings_.pressure, settings_.overset.conservative);
@@ -84,17 +121,77 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
 void FlowSolver::place_grid(double t) {
   if (!settings_.motion.moving()) return;
   const GridMotion& m = settings_.motion;
-  geo_.place(m.rotation(t), m.centre, m.origin(t));
+  geo_.place(m.rotation(t), m.centre, m.origin(t), moving_.empty() ? nullptr : &moving_);
   for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
-    const Eigen::Vector3d v = m.point_velocity(geo_.point(q), t);
+    const Eigen::Vector3d v = moving_.empty() || moving_[q] != 0
+                                  ? m.point_velocity(geo_.point(q), t)
+                                  : Eigen::Vector3d::Zero();
     for (std::size_t c = 0; c < 3; ++c) xdot_[c][q] = v[static_cast<int>(c)];
   }
+}
+
+void FlowSolver::reassemble(double t, bool fill) {
+  if (moving_.empty()) return;
+  const GridMotion& m = settings_.motion;
+  for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
+    if (!moves(static_cast<int>(gb))) continue;
+    const grid::Block& from = built_.blocks[gb];
+    grid::Block& to = placed_.blocks[gb];
+    for (std::size_t p = 0; p < from.size(); ++p) {
+      const Eigen::Vector3d x =
+          m.position({from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]}, t);
+      for (int c = 0; c < 3; ++c) to.coord(c)[p] = x[c];
+    }
+  }
+  connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
+  OversetRows next(placed_, geo_.layout(), connectivity_);
+  const Layout& lay = geo_.layout();
+  std::vector<std::size_t> uncovered;
+  for (std::size_t q = 0; q < lay.size(); ++q)
+    if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
+      uncovered.push_back(q);
+  overset_ = std::move(next);
+  std::vector<std::vector<double>*> fields{&p_, &p_old_};
+  for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
+  // Receptors (those a body uncovered among them) from their donors, at every time level kept;
+  // holes rest.
+  for (auto* f : fields) overset_.interpolate(*f, 0.0);
+  if (fill) {
+    // A hole that became active at once (the body moved more than the fringe's depth in one
+    // step) takes the mean of its neighbours that were not holes.
+    std::vector<char> fresh(lay.size(), 0);
+    for (const auto q : uncovered) fresh[q] = 1;
+    for (const auto q : uncovered) {
+      if (overset_.role(q) != OversetRole::Active) continue;
+      const Ijk p = lay.ijk(q);
+      for (auto* f : fields) {
+        double sum = 0.0;
+        int count = 0;
+        for (int d = 0; d < 3; ++d) {
+          if (lay.flat(p.block, d)) continue;
+          for (int s = -1; s <= 1; s += 2) {
+            const long nb = lay.neighbour(p, d, s);
+            if (nb < 0 || fresh[static_cast<std::size_t>(nb)] != 0 ||
+                overset_.role(static_cast<std::size_t>(nb)) == OversetRole::Hole)
+              continue;
+            sum += (*f)[static_cast<std::size_t>(nb)];
+            ++count;
+          }
+        }
+        if (count > 0) (*f)[q] = sum / count;
+      }
+    }
+    uncovered_ += static_cast<long>(uncovered.size());
+  }
+  projection_->rebuild();
+  for (auto& s : momentum_solvers_) s->reset();
 }
 
 void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunction& pressure,
                              double t0) {
   const std::size_t n = geo_.layout().size();
   place_grid(t0);
+  reassemble(t0, false);
   for (std::size_t q = 0; q < n; ++q) {
     const Eigen::Vector3d x = geo_.point(q);
     const Eigen::Vector3d v = velocity ? velocity(x, t0) : Eigen::Vector3d::Zero();
@@ -153,6 +250,8 @@ void FlowSolver::restore(const io::Checkpoint& ck) {
   inputs_.outflow_shift = sc[3];
   step_ = static_cast<long>(ck.integers("flow/step", {1})[0]);
   place_grid(time_);
+  // the connectivity the run had at this step; the saved fields are consistent with it
+  reassemble(time_, false);
 }
 
 void FlowSolver::update_contravariant() {
@@ -371,6 +470,10 @@ StepReport FlowSolver::step(double dt_limit) {
   }
   inputs_.time = time_ + dt;
   place_grid(inputs_.time);
+  if (!moving_.empty()) {
+    auto timed = timers_.scope("overset assembly");
+    reassemble(inputs_.time, true);
+  }
   inputs_.grid_velocity = xdot_[0].empty() ? nullptr : &xdot_;
   inputs_.nu = &nu_;
   inputs_.contravariant = &contra_;

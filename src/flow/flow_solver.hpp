@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -175,8 +176,8 @@ class FlowSolver {
  private:
   void update_contravariant();
   /// Overset grids moving relative to each other: the connectivity at the current positions,
-  /// the matrices' new patterns, and values for the points a body uncovered.
-  void reassemble();
+  /// the matrices' new patterns, and (with `fill`) values for the points a body uncovered.
+  void reassemble(double t, bool fill);
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
   void place_grid(double t);
   /// Throws carena::NumericalError naming step, outer iteration, block, point (i, j, k),

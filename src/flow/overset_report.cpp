@@ -2,9 +2,30 @@
 
 #include <algorithm>
 
+#include "core/case.hpp"
 #include "core/log.hpp"
+#include "grid/grid_case.hpp"
 
 namespace carena::flow {
+
+void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec) {
+  if (spec.from_generator && grid::read_grid_spec(config).type == "overset") {
+    const grid::GridSpec gs = grid::read_grid_spec(config);
+    spec.settings.overset.priority = gs.priority;
+    spec.settings.overset.group = gs.group;
+    if (spec.turbulence.model != "none")
+      config.section("flow.turbulence")
+          .fail("model", "turbulence models do not run on overset grids yet (their wall "
+                         "distance and gradients stop at the fringes)");
+  }
+  for (const std::string& name : spec.moving_blocks) {
+    int found = -1;
+    for (std::size_t b = 0; b < grid.blocks.size(); ++b)
+      if (grid.blocks[b].name() == name) found = static_cast<int>(b);
+    if (found < 0) config.section("flow.motion").fail("blocks", "the grid has no block '" + name + "'");
+    spec.settings.moving_blocks.push_back(found);
+  }
+}
 
 void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_csv) {
   const overset::Connectivity& con = solver.connectivity();
@@ -32,7 +53,9 @@ void FringeHistory::add(const StepReport& r) {
   ++steps_;
 }
 
-void FringeHistory::report(Summary& summary) const {
+void FringeHistory::report(Summary& summary, long uncovered) const {
+  summary.set("overset_uncovered_points", static_cast<double>(uncovered), "-",
+              "holes a moving body left behind that became fringe or active points, all steps");
   summary.set("fringe_imbalance_max", max_, "-",
               "largest net mass flux through the inner fringes over their through-flow, as the "
               "continuity equations see it");

@@ -1,13 +1,23 @@
-// What the flow job reports of an overset grid system (docs/overset.md): the connectivity
-// (log summary, orphan report, receptors.csv and orphans.csv, counts in summary.json) and the
-// inner fringes' mass imbalance over the run.
+// The flow job's overset parts (docs/overset.md): the case's overset ranks and moving blocks,
+// and what it reports: the connectivity (log summary, orphan report, receptors.csv and
+// orphans.csv, counts in summary.json) and the inner fringes' mass imbalance over the run.
 #pragma once
 
 #include "core/job.hpp"
 #include "core/summary.hpp"
+#include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
 
+namespace carena {
+class Case;
+}
+
 namespace carena::flow {
+
+/// The [[grid.component]] priorities and groups (a generated overset system) and the indices of
+/// [flow.motion] blocks into `spec.settings`; refuses turbulence on overset grids. Throws
+/// carena::InputError naming the key.
+void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec);
 
 /// Logs the connectivity's per-block counts and its orphans (a warning), writes its CSV lists
 /// into <output>/overset when `write_csv`, and puts the counts into summary.json.
@@ -17,8 +27,9 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 class FringeHistory {
  public:
   void add(const StepReport& r);
-  /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json.
-  void report(Summary& summary) const;
+  /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json, and the points a
+  /// moving body uncovered.
+  void report(Summary& summary, long uncovered) const;
 
  private:
   double max_ = 0.0, sum_ = 0.0, max_uncorrected_ = 0.0;

@@ -68,6 +68,11 @@ class Projection {
   /// second-order one-sided inward and the tangential D_l along the boundary (central, one-sided
   /// where the block ends); on a grid orthogonal at the boundary only D_d remains.
   void apply_pressure_boundaries(std::vector<double>& p, double time) const;
+  /// Builds the matrix again (overset rows that changed with a moving body).
+  void rebuild() {
+    solver_.reset();
+    build_matrix();
+  }
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
 

@@ -54,9 +54,11 @@ Result run(const fs::path& case_file, const std::string& tag, std::vector<std::s
   std::ifstream in(dir / "summary.json");
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Result r;
-  r.strouhal = testing::summary_value(json, "strouhal");
-  r.drag = testing::summary_value(json, "mean_drag_coefficient");
-  r.lift = testing::summary_value(json, "lift_amplitude");
+  if (json.find("\"strouhal\"") != std::string::npos) {  // a run that shed
+    r.strouhal = testing::summary_value(json, "strouhal");
+    r.drag = testing::summary_value(json, "mean_drag_coefficient");
+    r.lift = testing::summary_value(json, "lift_amplitude");
+  }
   if (json.find("\"overset_orphans\"") != std::string::npos) {
     r.orphans = testing::summary_value(json, "overset_orphans");
     r.receptors = testing::summary_value(json, "overset_receptors");
@@ -140,6 +142,88 @@ TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
       "t = 150, figures from t = 90. Required: two levels within 1 % of the single O-grid in St "
       "and Cd, three levels within 1 % of two, no orphans.",
       single, two, three);
+}
+
+/// Mean Cx over the averaging window and the ripple of Cx over the run's last 5 s (twice the
+/// largest departure from the straight line fitted to it: the drag still falls there).
+struct StartUp {
+  double drag = 0.0, ripple = 0.0, uncovered = 0.0;
+  fs::path output;
+};
+
+StartUp start_up(const fs::path& case_file, const std::string& tag) {
+  const Result r = run(case_file, tag, {});
+  std::ifstream in(r.output / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  StartUp s;
+  s.drag = testing::summary_value(json, "mean_Cx");
+  s.uncovered = testing::summary_value(json, "overset_uncovered_points");
+  s.output = r.output;
+  // forces.csv: step, t, 12 force and moment columns, Cx, Cy, Cz
+  std::ifstream f(r.output / "forces.csv");
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::pair<double, double>> cx;
+  while (std::getline(f, line)) {
+    std::vector<double> v;
+    std::size_t at = 0;
+    while (at <= line.size()) {
+      const std::size_t comma = std::min(line.find(',', at), line.size());
+      v.push_back(std::stod(line.substr(at, comma - at)));
+      at = comma + 1;
+    }
+    cx.emplace_back(v[1], v[14]);
+  }
+  double n = 0.0, st = 0.0, sc = 0.0, stt = 0.0, stc = 0.0;
+  const double from = cx.back().first - 5.0;
+  for (const auto& [t, c] : cx) {
+    if (t < from) continue;
+    n += 1.0;
+    st += t;
+    sc += c;
+    stt += t * t;
+    stc += t * c;
+  }
+  const double slope = (n * stc - st * sc) / (n * stt - st * st);
+  const double level = (sc - slope * st) / n;
+  for (const auto& [t, c] : cx)
+    if (t >= from) s.ripple = std::max(s.ripple, 2.0 * std::abs(c - level - slope * t));
+  std::printf("%s: mean Cx %.5f, Cx ripple over the last 5 s %.4f, %.0f points uncovered\n",
+              tag.c_str(), s.drag, s.ripple, s.uncovered);
+  return s;
+}
+
+// The body O-grid towed at 1 m/s through fluid at rest, assembled again every step, against the
+// same cylinder fixed in a stream on the same background (tests/flow/cases/
+// overset_cylinder_towed*.toml, overset_cylinder_start*.toml): an impulsive start before the
+// wake sheds (t = 20 short, 30 full), mean Cx from t = 5 (short) or 10 (full). Seen from the
+// body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
+// issue 3). Measured (18 Dec, short): towed 1.16065, fixed 1.16079 (0.012 %); the towed drag
+// ripples as the body crosses the background's cells (peak-to-peak 1.4 % of Cx at the end on
+// the short grids). With the background's upstream boundary 5 D ahead of the body at the end
+// (a 35 m long background), the towed drag fell 3 % below the fixed one: the path needs room.
+TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
+  const bool full = testing::full_validation();
+  const std::string suffix = full ? "" : "_short";
+  const StartUp towed = start_up(test_case("overset_cylinder_towed" + suffix + ".toml"),
+                                 "towed" + suffix);
+  const StartUp fixed = start_up(test_case("overset_cylinder_start" + suffix + ".toml"),
+                                 "start" + suffix);
+  EXPECT_NEAR(towed.drag, fixed.drag, 0.005 * fixed.drag);
+  EXPECT_GT(towed.uncovered, 0.0);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "### Overset cylinder towed through fluid at rest (issue 7)\n\n"
+                "%s form: the body O-grid towed at 1 m/s through a background at rest, assembled "
+                "again every step, against the cylinder fixed in a stream on the same background; "
+                "impulsive start to t = %s, mean Cx from t = %s. Required: within 0.5 %%.\n\n"
+                "| run | mean Cx | Cx ripple, last 5 s | points uncovered |\n"
+                "|---|---|---|---|\n| towed | %.5f (%+.3f %%) | %.4f | %.0f |\n"
+                "| fixed | %.5f | %.4f | - |\n",
+                full ? "Full" : "Short", full ? "30" : "20", full ? "10" : "5", towed.drag,
+                100.0 * (towed.drag / fixed.drag - 1.0), towed.ripple, towed.uncovered, fixed.drag,
+                fixed.ripple);
+  testing::write_validation_section("overset_cylinder_towed", buf);
 }
 
 }  // namespace

@@ -23,18 +23,14 @@ grid::Grid cylinder_in_background() {
   g.blocks.push_back(
       overset::testing::ogrid_block("cylinder", 0, 0, 0.5, 1.5, 49, 17, 0, 0.1, 2, 1.1));
   for (auto& b : g.blocks) {
-    auto& ps = b.patches();
-    ps.erase(std::remove_if(ps.begin(), ps.end(),
-                            [](const grid::Patch& p) {
-                              return p.face == grid::Face::KMin || p.face == grid::Face::KMax;
-                            }),
-             ps.end());
+    b.patches().clear();
     b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
     b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
   }
-  // the background's sides (unnamed by box_block) and the O-grid's faces
   for (auto f : {grid::Face::IMin, grid::Face::IMax, grid::Face::JMin, grid::Face::JMax})
     g.blocks[0].set_face(f, grid::BoundaryKind::FarField, "farfield");
+  g.blocks[1].set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
+  g.blocks[1].set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
   g.blocks[1].set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
   g.blocks[1].set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
   return g;
@@ -49,8 +45,13 @@ TEST(OversetFlow, RowsOfAOneCellThickSystemInterpolateLinearFieldsExactly) {
   const overset::Connectivity con = assembler.assemble(overset_views(g, s));
   ASSERT_EQ(con.stats.orphans, 0u) << con.summary();
   const OversetRows rows(g, lay, con);
-  // the two k planes of a one-cell-thick grid are one stored plane: each receptor once
-  EXPECT_EQ(2 * rows.receptors(), con.receptors.size());
+  // the two k planes of a one-cell-thick grid are one stored plane, and the O-grid's last i
+  // plane repeats its first: each stored receptor once
+  std::size_t stored = 0;
+  for (const auto& r : con.receptors)
+    stored += r.ijk[2] == 0 && !(r.block == 1 && r.ijk[0] == g.blocks[1].ni() - 1);
+  EXPECT_EQ(rows.receptors(), stored);
+  EXPECT_GT(2 * stored, con.receptors.size() - 10);
   EXPECT_GT(rows.holes(), 0u);
   // a linear field, interpolated at the receptors, is reproduced; holes take the given value
   const auto f = [](const Eigen::Vector3d& x) { return 0.3 + 1.7 * x.x() - 0.9 * x.y(); };
@@ -142,6 +143,100 @@ TEST(OversetFlow, UniformStreamCrossesOverlappingCurvilinearGridsUnchanged) {
   EXPECT_EQ(solver->overset().orphans(), 0u);
 }
 
+TEST(OversetFlow, UniformStreamStaysUniformAroundABoxMovingThroughTheCube) {
+  // The box translates through the cube (relative motion): the connectivity is assembled again
+  // every step, the cube's points the box leaves become receptors and then active again, and
+  // a uniform stream must stay exactly uniform through all of it.
+  const Eigen::Vector3d u(1.0, 0.4, -0.3);
+  grid::Grid g;
+  g.blocks.push_back(test::skewed_cube(17));
+  g.blocks.push_back(test::rotated_box("box", 17, 0.5, {0.5, 0.5, 0.56}));
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [u](const Eigen::Vector3d&, double) { return u; };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.05;
+  s.max_outer = 20;
+  s.outer_tolerance = 1e-8;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.overset.priority = {0, 1};
+  s.motion.velocity = {0.6, 0.2, 0.0};
+  s.moving_blocks = {1};
+  FlowSolver solver(g, std::vector{bc}, s);
+  solver.set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
+  const std::vector<int> before = [&] {
+    std::vector<int> ib;
+    for (std::size_t q = 0; q < solver.layout().size(); ++q) ib.push_back(solver.overset().iblank(q));
+    return ib;
+  }();
+  for (int k = 0; k < 6; ++k) solver.step();
+  double du = 0.0, p = 0.0;
+  std::size_t changed = 0;
+  for (std::size_t q = 0; q < solver.layout().size(); ++q) {
+    changed += solver.overset().iblank(q) != before[q];
+    if (solver.overset().role(q) == OversetRole::Hole) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      du = std::max(du, std::abs(solver.velocity()[c][q] - u[static_cast<int>(c)]));
+    p = std::max(p, std::abs(solver.pressure()[q]));
+  }
+  // the box moved 0.19 m, three of the cube's cells: receptors became active and back
+  EXPECT_GT(changed, 50u);
+  EXPECT_EQ(solver.overset().orphans(), 0u);
+  EXPECT_LT(du, 1e-10);
+  EXPECT_LT(p, 1e-10);
+  // the box moved, the cube did not
+  EXPECT_NEAR((solver.geometry().point(solver.layout().index(1, 0, 0, 0)) -
+               g.blocks[1].point(0, 0, 0))
+                  .norm(),
+              0.3 * std::sqrt(0.6 * 0.6 + 0.2 * 0.2), 1e-12);
+  EXPECT_EQ((solver.geometry().point(solver.layout().index(0, 3, 4, 5)) - g.blocks[0].point(3, 4, 5))
+                .norm(),
+            0.0);
+}
+
+TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
+  // The O-grid towed at 1 m/s through fluid at rest: the background's holes follow the body, and
+  // the points it leaves behind become receptors (from the O-grid), then active, with values
+  // from their donors; the start is impulsive.
+  const grid::Grid g = cylinder_in_background();
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  wall.kind = grid::BoundaryKind::Wall;
+  BoundaryCondition far;
+  far.patch = "farfield";
+  far.kind = grid::BoundaryKind::FarField;
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.1;
+  s.max_outer = 10;
+  s.overset.priority = {0, 1};
+  s.motion.velocity = {-1.0, 0.0, 0.0};
+  s.moving_blocks = {1};
+  FlowSolver solver(g, {wall, far}, s);
+  solver.set_initial({}, {}, 0.0);
+  const std::size_t holes = solver.overset().holes();
+  for (int k = 0; k < 8; ++k) solver.step();
+  EXPECT_GT(solver.uncovered_points(), 10);
+  EXPECT_EQ(solver.overset().orphans(), 0u);
+  EXPECT_NEAR(static_cast<double>(solver.overset().holes()), static_cast<double>(holes),
+              0.2 * static_cast<double>(holes));
+  // Nothing exceeds the body's speed by much anywhere (an uncovered point left at 0 or filled
+  // badly would show as a spike), and the wall moves with the body.
+  double top = 0.0;
+  for (std::size_t q = 0; q < solver.layout().size(); ++q) {
+    if (solver.overset().role(q) == OversetRole::Hole) continue;
+    top = std::max(top, std::hypot(solver.velocity()[0][q], solver.velocity()[1][q]));
+  }
+  EXPECT_LT(top, 2.5);
+  const std::size_t w = solver.layout().index(1, 5, 0, 0);
+  EXPECT_NEAR(solver.velocity()[0][w], -1.0, 1e-9);
+  EXPECT_NEAR(solver.geometry().point(w).x() - g.blocks[1].point(5, 0, 0).x(), -0.8, 1e-12);
+}
+
 TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
   // A non-uniform flow (the manufactured field at t = 0 as the start, a uniform inflow on the
   // faces): the interpolated fluxes through the cube's inner fringe do not balance by
@@ -207,6 +302,16 @@ TEST(OversetFlow, SetUpErrors) {
   s.overset.assembly.fringe_depth = 2;
   s.overset.priority = {0, 1, 2};
   EXPECT_THROW(FlowSolver(g, std::vector{bc}, s), Error);
+  // a block moving relative to the others may carry only walls and overset boundaries
+  s.overset.priority = {1, 0};
+  s.motion.velocity = {1.0, 0.0, 0.0};
+  s.moving_blocks = {0};
+  try {
+    FlowSolver solver(g, std::vector{bc}, s);
+    FAIL() << "a moving block with an inflow was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("only walls and overset"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
