@@ -44,31 +44,36 @@ BoundaryMap::BoundaryMap(
   const Layout& lay = geometry.layout();
   point_of_.assign(lay.size(), -1);
   std::vector<int> best(lay.size(), -1);
-  // Points of overset outer boundaries: receptors, which need no condition.
+  // Points of overset outer boundaries: receptors (forced, whatever the assembly finds), which
+  // take no condition, also where another patch's face meets them (an outflow edge).
   std::vector<char> overset_face(lay.size(), 0);
+  for (int blk = 0; blk < lay.blocks(); ++blk) {
+    const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
+    for (const auto& patch : block.patches()) {
+      if (patch.kind != grid::BoundaryKind::Overset) continue;
+      const int d = grid::face_direction(patch.face);
+      if (lay.periodic(blk, d)) continue;
+      const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
+      const int t2 = 3 - d - t1;
+      const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
+      const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
+      for (int b = patch.begin[1]; b < e2; ++b) {
+        for (int a = patch.begin[0]; a < e1; ++a) {
+          std::array<int, 3> p{};
+          p[static_cast<std::size_t>(d)] = grid::face_is_max(patch.face) ? lay.n(blk, d) - 1 : 0;
+          p[static_cast<std::size_t>(t1)] = a;
+          p[static_cast<std::size_t>(t2)] = b;
+          overset_face[lay.index(blk, p[0], p[1], p[2])] = 1;
+        }
+      }
+    }
+  }
   for (int blk = 0; blk < lay.blocks(); ++blk) {
     const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const auto& patch : block.patches()) {
       if (patch.kind == grid::BoundaryKind::Periodic || patch.kind == grid::BoundaryKind::Interface)
         continue;
-      if (patch.kind == grid::BoundaryKind::Overset) {
-        const int d = grid::face_direction(patch.face);
-        if (lay.periodic(blk, d)) continue;
-        const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
-        const int t2 = 3 - d - t1;
-        const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
-        const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
-        for (int b = patch.begin[1]; b < e2; ++b) {
-          for (int a = patch.begin[0]; a < e1; ++a) {
-            std::array<int, 3> p{};
-            p[static_cast<std::size_t>(d)] = grid::face_is_max(patch.face) ? lay.n(blk, d) - 1 : 0;
-            p[static_cast<std::size_t>(t1)] = a;
-            p[static_cast<std::size_t>(t2)] = b;
-            overset_face[lay.index(blk, p[0], p[1], p[2])] = 1;
-          }
-        }
-        continue;
-      }
+      if (patch.kind == grid::BoundaryKind::Overset) continue;
       int cond = -1;
       for (std::size_t c = 0; c < conditions_.size(); ++c) {
         if (conditions_[c].patch == patch.name) cond = static_cast<int>(c);
@@ -93,6 +98,7 @@ BoundaryMap::BoundaryMap(
           p[static_cast<std::size_t>(t2)] = b;
           const std::size_t q = lay.index(blk, p[0], p[1], p[2]);
           if (!lay.owned(q)) continue;  // another block's point: its owner's condition holds
+          if (overset_face[q] != 0) continue;  // a receptor
           const int pr = priority(bc.kind);
           if (pr <= best[q]) continue;
           best[q] = pr;

@@ -182,7 +182,7 @@ const bool declared = [] {
                       "interpolation rows in the flow's matrices")
             .add(KeySpec::integer("fringe_depth", 2,
                                   "receptor layers at outer boundaries and holes (2 for the "
-                                  "solver's stencils; 3 gives the fourth-order scheme room)")
+                                  "solver's stencils, 3 with upwind4 convection)")
                      .range(2, 8))
             .add(KeySpec::integer("wall_layers", 4,
                                   "index layers next to a block's walls that an equal-priority "

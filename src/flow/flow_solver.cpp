@@ -73,10 +73,13 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     if (geo_.layout().ranks() > 1)
       throw Error("flow: overset grids run on one process (blocks '" + block_name_ +
                   "'); run without mpirun");
-    if (settings_.overset.assembly.fringe_depth < 2)
+    // second-order upwind and the cross derivatives reach 2 points; the fourth-order scheme 3
+    const int need = settings_.scheme == ConvectionScheme::FourthOrderUpwindBiased ? 3 : 2;
+    if (settings_.overset.assembly.fringe_depth < need)
       throw Error(fmt::format(
-          "flow: overset fringe depth {} is below the 2 layers the solver's stencils need",
-          settings_.overset.assembly.fringe_depth));
+          "flow: overset fringe depth {} is below the {} layers the solver's stencils need{}",
+          settings_.overset.assembly.fringe_depth, need,
+          need == 3 ? " with the fourth-order convection ([flow.overset] fringe_depth = 3)" : ""));
     connectivity_ = assembler_.assemble(overset_views(grid, settings_.overset));
     overset_ = OversetRows(grid, geo_.layout(), connectivity_);
     bcs_.set_overset(&overset_);

@@ -13,6 +13,8 @@ void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec)
     const grid::GridSpec gs = grid::read_grid_spec(config);
     spec.settings.overset.priority = gs.priority;
     spec.settings.overset.group = gs.group;
+  }
+  if (has_overset_patches(grid)) {
     if (spec.turbulence.model != "none")
       config.section("flow.turbulence")
           .fail("model", "turbulence models do not run on overset grids yet (their wall "

@@ -135,6 +135,22 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
             o.kind != overset::FringeKind::Outer))
       ++orphans_;
   }
+  // Copies (halo and shared interface points: a C-grid's wake cut) take their owner's role,
+  // so that faces across an interface see the receptor or hole the owner is.
+  if (layout.has_copies()) {
+    std::vector<double> role(n), in(n);
+    for (std::size_t q = 0; q < n; ++q) {
+      role[q] = role_[q];
+      in[q] = inner_[q];
+    }
+    layout.exchange(role);
+    layout.exchange(in);
+    for (std::size_t q = 0; q < n; ++q) {
+      if (layout.owned(q)) continue;
+      role_[q] = static_cast<char>(role[q]);
+      inner_[q] = static_cast<char>(in[q]);
+    }
+  }
   for (const Row& r : rows_) {
     for (const auto d : r.donors) chained_ = chained_ || role_[d] == 1;
   }
@@ -164,7 +180,10 @@ void OversetRows::interpolate(std::vector<double>& phi, double hole_value) const
     for (const Row& r : rows_) {
       double v = 0.0;
       for (std::size_t k = 0; k < r.donors.size(); ++k) v += r.weights[k] * phi[r.donors[k]];
-      if (r.donors.empty()) continue;  // an orphan without active neighbours keeps its value
+      if (r.donors.empty()) {  // an orphan without active neighbours: 0, as its matrix row
+        phi[r.point] = 0.0;
+        continue;
+      }
       change = std::max(change, std::abs(v - phi[r.point]));
       phi[r.point] = v;
     }

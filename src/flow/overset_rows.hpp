@@ -57,6 +57,7 @@ class OversetRows {
   void add_row(std::size_t q, RowSink& a) const;
   /// phi at every interpolated point from its donors (repeated while donors are themselves
   /// interpolated, to 1e-14 of the field's scale), `hole_value` at holes (NaN: left as is).
+  /// Owned points only: exchange the field's copies before (donors) and after.
   void interpolate(std::vector<double>& phi, double hole_value) const;
   /// iblank per stored point: 1 active, 0 hole, -1 interpolated.
   int iblank(std::size_t q) const {

@@ -168,7 +168,7 @@ Projection::Face Projection::face_kind(std::size_t m) const {
 
 Eigen::Vector3d Projection::nodal_gradient(const std::vector<double>& p, std::size_t r) const {
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  if (bcs_.is_boundary(r)) return v;
+  if (bcs_.is_boundary(r) || bcs_.replaced(r)) return v;
   const Layout& lay = geo_.layout();
   const auto ijk = lay.ijk(r);
   for (int l = 0; l < 3; ++l) {
@@ -408,8 +408,12 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
     for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)][bp.node] -= a * dv[c];
   }
   // Receptors follow their corrected donors (the momentum rows' interpolation), holes stay 0.
-  if (bcs_.overset() != nullptr)
-    for (auto& c : u) bcs_.overset()->interpolate(c, 0.0);
+  if (bcs_.overset() != nullptr) {
+    for (auto& c : u) {
+      lay.exchange(c);  // donors that are copies take their owners' corrected values
+      bcs_.overset()->interpolate(c, 0.0);
+    }
+  }
   for (auto& c : u) lay.exchange(c);
   for (std::size_t q = 0; q < n; ++q) p[q] += dp_[q];
   apply_pressure_boundaries(p, time);

@@ -227,6 +227,10 @@ Block make_box(const Section& s) {
     p.axes[d].max = r[1];
     p.axes[d].points = s.integer32(counts[d]);
     p.axes[d].stretching = stretching(s, axes[d]);
+    if (p.axes[d].stretching.side == StretchSide::Centre && p.axes[d].points % 2 == 0)
+      s.fail(counts[d], fmt::format("clustering at the centre needs an odd number of points, "
+                                    "not {}",
+                                    p.axes[d].points));
     try {
       distribution(p.axes[d].points, r[1] - r[0], p.axes[d].stretching);
     } catch (const Error& e) {
@@ -372,7 +376,8 @@ GridSpec read_grid_spec(Case& config) {
       names.push_back(name);
       spec.priority.push_back(c.integer32("priority"));
       const int group = c.integer32("group");
-      spec.group.push_back(group >= 0 ? group : 100000 + static_cast<int>(spec.group.size()));
+      // a component of its own: a group no user can give (they are >= 0)
+      spec.group.push_back(group >= 0 ? group : -2 - static_cast<int>(spec.group.size()));
     }
   }
   return spec;

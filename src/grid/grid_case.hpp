@@ -20,7 +20,8 @@ namespace carena::grid {
 struct GridSpec {
   std::string type;  ///< "box", "ogrid", "foil" or "annulus"
   QualityOptions quality;
-  /// "overset": each [[grid.component]]'s priority and group (own groups numbered from 100000).
+  /// "overset": each [[grid.component]]'s priority and group (a component of its own has the
+  /// group -2 - its index).
   std::vector<int> priority, group;
 };
 

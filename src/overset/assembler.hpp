@@ -16,7 +16,7 @@ namespace carena::overset {
 
 struct AssemblyOptions {
   /// Receptor layers next to each outer boundary and hole, and the width of the fringe around
-  /// active points (2 for the fourth-order scheme's five-point stencils).
+  /// active points (the flow solver needs 2, and 3 with fourth-order convection).
   int fringe_depth = 2;
   /// Index layers next to a block's walls that an equal-priority grid cannot take over.
   int wall_layers = 4;

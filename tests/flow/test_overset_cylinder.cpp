@@ -130,6 +130,7 @@ TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
   const Result three = run(shipped("overset_cylinder_re100_nested.toml"), "three", {});
   for (const Result* r : {&two, &three}) {
     EXPECT_EQ(r->orphans, 0.0);
+    EXPECT_GT(r->receptors, 0.0);
     EXPECT_LT(r->imbalance, 5e-3);
   }
   EXPECT_NEAR(two.strouhal, single.strouhal, 0.01 * single.strouhal);

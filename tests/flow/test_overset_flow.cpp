@@ -237,6 +237,51 @@ TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
   EXPECT_NEAR(solver.geometry().point(w).x() - g.blocks[1].point(5, 0, 0).x(), -0.8, 1e-12);
 }
 
+TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
+  // A box whose downstream face is the domain's far field (as the background's): the points
+  // where that face meets its overset faces are receptors, not boundary points (a review found
+  // them read outside the block). The stream must pass unchanged.
+  grid::Grid g;
+  g.blocks.push_back(overset::testing::box_block("background", -4, 4, 41, -4, 4, 41, 0, 0.1, 2));
+  g.blocks.push_back(overset::testing::box_block("box", 1, 4, 46, -1, 1, 31, 0, 0.1, 2));
+  for (auto& b : g.blocks) {
+    b.patches().clear();
+    b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+    b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  }
+  for (auto f : {grid::Face::IMin, grid::Face::IMax, grid::Face::JMin, grid::Face::JMax})
+    g.blocks[0].set_face(f, grid::BoundaryKind::FarField, "farfield");
+  for (auto f : {grid::Face::IMin, grid::Face::JMin, grid::Face::JMax})
+    g.blocks[1].set_face(f, grid::BoundaryKind::Overset, "overset");
+  g.blocks[1].set_face(grid::Face::IMax, grid::BoundaryKind::FarField, "farfield");
+  const Eigen::Vector3d u(1.0, 0.2, 0.0);
+  BoundaryCondition far;
+  far.patch = "farfield";
+  far.kind = grid::BoundaryKind::FarField;
+  far.velocity = [u](const Eigen::Vector3d&, double) { return u; };
+  FlowSettings s;
+  s.dt = 0.05;
+  s.max_outer = 20;
+  s.outer_tolerance = 1e-8;
+  s.momentum.rtol = 1e-13;
+  s.pressure.rtol = 1e-13;
+  s.overset.priority = {0, 1};
+  FlowSolver solver(g, {far}, s);
+  solver.set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
+  for (int k = 0; k < 3; ++k) solver.step();
+  // the box's corner on the far field is a receptor
+  const std::size_t corner = solver.layout().index(1, 45, 0, 0);
+  EXPECT_EQ(solver.overset().role(corner), OversetRole::Interpolated);
+  EXPECT_FALSE(solver.boundaries().is_boundary(corner));
+  double du = 0.0;
+  for (std::size_t q = 0; q < solver.layout().size(); ++q) {
+    if (solver.overset().role(q) == OversetRole::Hole) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      du = std::max(du, std::abs(solver.velocity()[c][q] - u[static_cast<int>(c)]));
+  }
+  EXPECT_LT(du, 1e-10);
+}
+
 TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
   // A non-uniform flow (the manufactured field at t = 0 as the start, a uniform inflow on the
   // faces): the interpolated fluxes through the cube's inner fringe do not balance by
@@ -300,6 +345,14 @@ TEST(OversetFlow, SetUpErrors) {
     EXPECT_NE(std::string(e.what()).find("fringe depth 1"), std::string::npos) << e.what();
   }
   s.overset.assembly.fringe_depth = 2;
+  s.scheme = ConvectionScheme::FourthOrderUpwindBiased;  // reaches 3 points upwind
+  try {
+    FlowSolver solver(g, std::vector{bc}, s);
+    FAIL() << "upwind4 with a fringe depth of 2 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fringe_depth = 3"), std::string::npos) << e.what();
+  }
+  s.scheme = ConvectionScheme::SecondOrderUpwind;
   s.overset.priority = {0, 1, 2};
   EXPECT_THROW(FlowSolver(g, std::vector{bc}, s), Error);
   // a block moving relative to the others may carry only walls and overset boundaries
