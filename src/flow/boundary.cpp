@@ -97,7 +97,7 @@ BoundaryMap::BoundaryMap(
           p[static_cast<std::size_t>(t1)] = a;
           p[static_cast<std::size_t>(t2)] = b;
           const std::size_t q = lay.index(blk, p[0], p[1], p[2]);
-          if (!lay.owned(q)) continue;  // another block's point: its owner's condition holds
+          if (!lay.owned(q)) continue;         // another block's point: its owner's condition holds
           if (overset_face[q] != 0) continue;  // a receptor
           const int pr = priority(bc.kind);
           if (pr <= best[q]) continue;

@@ -65,10 +65,10 @@ struct FlowCaseSpec {
   CavityCheckSpec cavity;
   ForcesSpec forces;
   InitialSpec initial;
-  TurbulenceSpec turbulence;    ///< model "none": laminar
-  int checkpoint_interval = 0;  ///< steps between checkpoints (0: none)
-  int checkpoint_keep = 3;      ///< how many checkpoints are kept
-  bool write_connectivity = true;  ///< overset: receptors.csv and orphans.csv
+  TurbulenceSpec turbulence;               ///< model "none": laminar
+  int checkpoint_interval = 0;             ///< steps between checkpoints (0: none)
+  int checkpoint_keep = 3;                 ///< how many checkpoints are kept
+  bool write_connectivity = true;          ///< overset: receptors.csv and orphans.csv
   std::vector<std::string> moving_blocks;  ///< [flow.motion] blocks (empty: every block)
 };
 

@@ -212,11 +212,11 @@ class FlowJob : public Job {
       }
       change = solver_->layout().max(change);  // every rank takes the same decisions
       if (history) {
-        history->row(
-            {static_cast<double>(r.step), r.time, static_cast<double>(r.outer), r.momentum_residual,
-             r.continuity_residual, static_cast<double>(r.momentum_iterations),
-             static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl, r.other_residual,
-             r.fringe_imbalance});
+        history->row({static_cast<double>(r.step), r.time, static_cast<double>(r.outer),
+                      r.momentum_residual, r.continuity_residual,
+                      static_cast<double>(r.momentum_iterations),
+                      static_cast<double>(r.pressure_iterations), change, r.dt, r.cfl,
+                      r.other_residual, r.fringe_imbalance});
       }
       std::vector<std::pair<std::string, double>> shown{{"mom", r.momentum_residual},
                                                         {"div", r.continuity_residual}};

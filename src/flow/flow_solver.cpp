@@ -97,16 +97,18 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     }
     if (!all) {
       if (!overset_.any())
-        throw Error("flow: [flow.motion] blocks moves some blocks relative to the others, which "
-                    "needs overset grids (blocks '" +
-                    block_name_ + "' have no overset patch)");
+        throw Error(
+            "flow: [flow.motion] blocks moves some blocks relative to the others, which "
+            "needs overset grids (blocks '" +
+            block_name_ + "' have no overset patch)");
       for (const BoundaryPoint& bp : bcs_.points()) {
         const auto kind = bcs_.conditions()[static_cast<std::size_t>(bp.condition)].kind;
         if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall)
-          throw Error("flow: a block that moves relative to the others may carry only walls and "
-                      "overset boundaries; its patch '" +
-                      bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch + "' is a " +
-                      grid::to_string(kind));
+          throw Error(
+              "flow: a block that moves relative to the others may carry only walls and "
+              "overset boundaries; its patch '" +
+              bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch + "' is a " +
+              grid::to_string(kind));
       }
       built_ = grid;
       placed_ = grid;

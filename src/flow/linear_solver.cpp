@@ -63,7 +63,9 @@ LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
   PetscSession::ensure();
 }
 
-LinearSolver::~LinearSolver() { reset(); }
+LinearSolver::~LinearSolver() {
+  reset();
+}
 
 void LinearSolver::reset() {
   if (impl_->ksp) KSPDestroy(&impl_->ksp);

@@ -17,14 +17,16 @@ void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec)
   if (has_overset_patches(grid)) {
     if (spec.turbulence.model != "none")
       config.section("flow.turbulence")
-          .fail("model", "turbulence models do not run on overset grids yet (their wall "
-                         "distance and gradients stop at the fringes)");
+          .fail("model",
+                "turbulence models do not run on overset grids yet (their wall "
+                "distance and gradients stop at the fringes)");
   }
   for (const std::string& name : spec.moving_blocks) {
     int found = -1;
     for (std::size_t b = 0; b < grid.blocks.size(); ++b)
       if (grid.blocks[b].name() == name) found = static_cast<int>(b);
-    if (found < 0) config.section("flow.motion").fail("blocks", "the grid has no block '" + name + "'");
+    if (found < 0)
+      config.section("flow.motion").fail("blocks", "the grid has no block '" + name + "'");
     spec.settings.moving_blocks.push_back(found);
   }
 }

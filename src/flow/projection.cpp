@@ -159,7 +159,8 @@ void Projection::build_matrix() {
 }
 
 Projection::Face Projection::face_kind(std::size_t m) const {
-  if (bcs_.replaced(m)) return conservative_ && bcs_.overset()->inner(m) ? Face::Fringe : Face::Interior;
+  if (bcs_.replaced(m))
+    return conservative_ && bcs_.overset()->inner(m) ? Face::Fringe : Face::Interior;
   if (!bcs_.is_boundary(m)) return Face::Interior;
   const auto& bp = bcs_.point_at(m);
   if (bp.pressure == PressureCondition::Neumann) return Face::Fixed;

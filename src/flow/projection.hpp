@@ -40,8 +40,8 @@ class Projection {
  public:
   /// `conservative`: the overset inner fringe faces carry fixed, mass-balanced fluxes
   /// (OversetSettings::conservative).
-  Projection(const Geometry& geometry, const BoundaryMap& boundaries,
-             LinearSolverSettings settings, bool conservative = false);
+  Projection(const Geometry& geometry, const BoundaryMap& boundaries, LinearSolverSettings settings,
+             bool conservative = false);
 
   /// Continuity residual sum_d (U_face+ - U_face-) at every interior point (0 elsewhere), with the
   /// momentum-interpolated face fluxes of (u, p) and factor a; the overset fringes' mass balance

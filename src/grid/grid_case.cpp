@@ -414,8 +414,8 @@ Grid generate_grid(Case& config) {
       if (!found) {
         std::string have;
         for (const auto& p : b.patches()) have += (have.empty() ? "" : ", ") + p.name;
-        c.fail("overset_patches", "the " + type + " block has no patch '" + patch +
-                                      "' (its patches: " + have + ")");
+        c.fail("overset_patches",
+               "the " + type + " block has no patch '" + patch + "' (its patches: " + have + ")");
       }
     }
     grid.blocks.push_back(std::move(b));

@@ -65,9 +65,10 @@ Result run(const fs::path& case_file, const std::string& tag, std::vector<std::s
     r.imbalance = testing::summary_value(json, "fringe_imbalance_max");
   }
   r.output = dir;
-  std::printf("%s: St %.4f, mean Cd %.4f, lift amplitude %.4f, %.0f receptors, %.0f orphans, "
-              "fringe imbalance %.2e\n",
-              tag.c_str(), r.strouhal, r.drag, r.lift, r.receptors, r.orphans, r.imbalance);
+  std::printf(
+      "%s: St %.4f, mean Cd %.4f, lift amplitude %.4f, %.0f receptors, %.0f orphans, "
+      "fringe imbalance %.2e\n",
+      tag.c_str(), r.strouhal, r.drag, r.lift, r.receptors, r.orphans, r.imbalance);
   return r;
 }
 
@@ -80,17 +81,19 @@ fs::path test_case(const std::string& name) {
 
 std::string row(const std::string& what, const Result& r, const Result& ref) {
   char buf[320];
-  std::snprintf(buf, sizeof buf, "| %s | %.4f (%+.2f %%) | %.4f (%+.2f %%) | %.4f | %.0f | %.2e |\n",
-                what.c_str(), r.strouhal, 100.0 * (r.strouhal / ref.strouhal - 1.0), r.drag,
+  std::snprintf(buf, sizeof buf,
+                "| %s | %.4f (%+.2f %%) | %.4f (%+.2f %%) | %.4f | %.0f | %.2e |\n", what.c_str(),
+                r.strouhal, 100.0 * (r.strouhal / ref.strouhal - 1.0), r.drag,
                 100.0 * (r.drag / ref.drag - 1.0), r.lift, r.orphans, r.imbalance);
   return buf;
 }
 
 void report(const std::string& intro, const Result& single, const Result& two,
             const Result& three) {
-  std::string md = "### Overset cylinder, Re 100 (issue 7)\n\n" + intro +
-                   "\n\n| grids | St (vs single) | mean Cd (vs single) | lift amplitude | orphans | "
-                   "fringe imbalance |\n|---|---|---|---|---|---|\n";
+  std::string md =
+      "### Overset cylinder, Re 100 (issue 7)\n\n" + intro +
+      "\n\n| grids | St (vs single) | mean Cd (vs single) | lift amplitude | orphans | "
+      "fringe imbalance |\n|---|---|---|---|---|---|\n";
   md += row("single O-grid", single, single);
   md += row("O-grid in background", two, single);
   md += row("O-grid in wake box in background", three, single);
@@ -206,10 +209,10 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   const bool full = testing::full_validation();
   const std::string suffix = full ? "" : "_short";
-  const StartUp towed = start_up(test_case("overset_cylinder_towed" + suffix + ".toml"),
-                                 "towed" + suffix);
-  const StartUp fixed = start_up(test_case("overset_cylinder_start" + suffix + ".toml"),
-                                 "start" + suffix);
+  const StartUp towed =
+      start_up(test_case("overset_cylinder_towed" + suffix + ".toml"), "towed" + suffix);
+  const StartUp fixed =
+      start_up(test_case("overset_cylinder_start" + suffix + ".toml"), "start" + suffix);
   EXPECT_NEAR(towed.drag, fixed.drag, 0.005 * fixed.drag);
   EXPECT_GT(towed.uncovered, 0.0);
   char buf[512];

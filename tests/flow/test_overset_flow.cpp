@@ -70,9 +70,9 @@ TEST(OversetFlow, RowsOfAOneCellThickSystemInterpolateLinearFieldsExactly) {
       EXPECT_NEAR(phi[q], exact[q], 1e-11) << "point " << q;
     }
     interpolated += rows.role(q) == OversetRole::Interpolated;
-    EXPECT_EQ(rows.iblank(q), rows.role(q) == OversetRole::Active        ? 1
-                              : rows.role(q) == OversetRole::Hole        ? 0
-                                                                         : -1);
+    EXPECT_EQ(rows.iblank(q), rows.role(q) == OversetRole::Active ? 1
+                              : rows.role(q) == OversetRole::Hole ? 0
+                                                                  : -1);
   }
   EXPECT_EQ(interpolated, rows.receptors());
   // the matrix row of a receptor: 1 on the diagonal, weights summing to one off it
@@ -170,7 +170,8 @@ TEST(OversetFlow, UniformStreamStaysUniformAroundABoxMovingThroughTheCube) {
   solver.set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
   const std::vector<int> before = [&] {
     std::vector<int> ib;
-    for (std::size_t q = 0; q < solver.layout().size(); ++q) ib.push_back(solver.overset().iblank(q));
+    for (std::size_t q = 0; q < solver.layout().size(); ++q)
+      ib.push_back(solver.overset().iblank(q));
     return ib;
   }();
   for (int k = 0; k < 6; ++k) solver.step();
@@ -189,13 +190,14 @@ TEST(OversetFlow, UniformStreamStaysUniformAroundABoxMovingThroughTheCube) {
   EXPECT_LT(du, 1e-10);
   EXPECT_LT(p, 1e-10);
   // the box moved, the cube did not
-  EXPECT_NEAR((solver.geometry().point(solver.layout().index(1, 0, 0, 0)) -
-               g.blocks[1].point(0, 0, 0))
-                  .norm(),
-              0.3 * std::sqrt(0.6 * 0.6 + 0.2 * 0.2), 1e-12);
-  EXPECT_EQ((solver.geometry().point(solver.layout().index(0, 3, 4, 5)) - g.blocks[0].point(3, 4, 5))
-                .norm(),
-            0.0);
+  EXPECT_NEAR(
+      (solver.geometry().point(solver.layout().index(1, 0, 0, 0)) - g.blocks[1].point(0, 0, 0))
+          .norm(),
+      0.3 * std::sqrt(0.6 * 0.6 + 0.2 * 0.2), 1e-12);
+  EXPECT_EQ(
+      (solver.geometry().point(solver.layout().index(0, 3, 4, 5)) - g.blocks[0].point(3, 4, 5))
+          .norm(),
+      0.0);
 }
 
 TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
@@ -308,8 +310,7 @@ TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
     s.overset.conservative = conservative;
     FlowSolver solver(g, std::vector{bc}, s);
     solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
-                       [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); },
-                       0.0);
+                       [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
     solver.set_source_function(
         [mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
     StepReport r;

@@ -60,15 +60,14 @@ Errors run(int n, int m, bool conservative) {
   FlowSolver solver(overlapping(n, m), std::vector{bc}, s);
   solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
                      [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
-  solver.set_source_function(
-      [mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+  solver.set_source_function([mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
   double imbalance = 0.0;
   while (solver.time() < 0.2 * (1.0 - 1e-12)) {
     const auto r = solver.step(0.2 - solver.time());
     imbalance = std::max(imbalance, r.fringe_imbalance);
     if (std::getenv("CARENA_MMS_TRACE")) {
-      std::printf("step %ld outer %d res %.2e div %.2e imbalance %.2e (uncorrected %.2e)\n",
-                  r.step, r.outer, r.momentum_residual, r.continuity_residual, r.fringe_imbalance,
+      std::printf("step %ld outer %d res %.2e div %.2e imbalance %.2e (uncorrected %.2e)\n", r.step,
+                  r.outer, r.momentum_residual, r.continuity_residual, r.fringe_imbalance,
                   r.fringe_imbalance_uncorrected);
     }
   }
@@ -95,10 +94,11 @@ Errors run(int n, int m, bool conservative) {
   e.orphans = solver.overset().orphans();
   e.cube_receptors = solver.connectivity().blocks[0].fringe;
   std::printf(
-      "cube %d^3, box %d^3%s: %zu receptors (%zu in the cube), %zu orphans; u L2 %.3e Linf %.3e  p L2 %.3e Linf "
+      "cube %d^3, box %d^3%s: %zu receptors (%zu in the cube), %zu orphans; u L2 %.3e Linf %.3e  p "
+      "L2 %.3e Linf "
       "%.3e; largest fringe imbalance %.2e\n",
-      n, m, conservative ? " (conservative)" : "", e.receptors, e.cube_receptors, e.orphans, e.u_l2, e.u_inf, e.p_l2,
-      e.p_inf, imbalance);
+      n, m, conservative ? " (conservative)" : "", e.receptors, e.cube_receptors, e.orphans, e.u_l2,
+      e.u_inf, e.p_l2, e.p_inf, imbalance);
   if (conservative) {
     EXPECT_LT(imbalance, 1e-6);
   }
@@ -108,7 +108,7 @@ Errors run(int n, int m, bool conservative) {
 void order_study(bool conservative) {
   // cube and box of n^3 points each (the box's cells half the cube's mean size)
   // short form (CI): 13, 17, 21 points per side, the conservative variant 13, 17
-  const std::vector<int> n = full()           ? std::vector<int>{13, 17, 21, 25}
+  const std::vector<int> n = full()         ? std::vector<int>{13, 17, 21, 25}
                              : conservative ? std::vector<int>{13, 17}
                                             : std::vector<int>{13, 17, 21};
   std::vector<Errors> e;
@@ -131,9 +131,13 @@ void order_study(bool conservative) {
   }
 }
 
-TEST(OversetMms, SpaceOrderOnTwoOverlappingGrids) { order_study(false); }
+TEST(OversetMms, SpaceOrderOnTwoOverlappingGrids) {
+  order_study(false);
+}
 
-TEST(OversetMms, SpaceOrderWithTheConservativeCorrection) { order_study(true); }
+TEST(OversetMms, SpaceOrderWithTheConservativeCorrection) {
+  order_study(true);
+}
 
 }  // namespace
 }  // namespace carena::flow
