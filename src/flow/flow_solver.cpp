@@ -156,12 +156,17 @@ void FlowSolver::reassemble(double t, bool fill) {
     if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
       uncovered.push_back(q);
   overset_ = std::move(next);
+  if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
+    projection_->rebuild();
+    for (auto& s : momentum_solvers_) s->reset();
+    return;
+  }
   std::vector<std::vector<double>*> fields{&p_, &p_old_};
   for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
   // Receptors (those a body uncovered among them) from their donors, at every time level kept;
   // holes rest.
   for (auto* f : fields) overset_.interpolate(*f, 0.0);
-  if (fill) {
+  {
     // A hole that became active at once (the body moved more than the fringe's depth in one
     // step) takes the mean of its neighbours that were not holes.
     std::vector<char> fresh(lay.size(), 0);

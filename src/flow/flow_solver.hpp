@@ -176,7 +176,8 @@ class FlowSolver {
  private:
   void update_contravariant();
   /// Overset grids moving relative to each other: the connectivity at the current positions,
-  /// the matrices' new patterns, and (with `fill`) values for the points a body uncovered.
+  /// the matrices' new patterns, and (with `fill`) the receptors' values at every time level
+  /// kept and values for the points a body uncovered.
   void reassemble(double t, bool fill);
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
   void place_grid(double t);

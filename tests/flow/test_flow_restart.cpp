@@ -132,6 +132,14 @@ TEST(FlowRestart, SigkilledTurbulentRunResumesBitForBit) {
       {"turbulence/k", "turbulence/k_previous", "turbulence/omega", "turbulence/omega_previous"});
 }
 
+TEST(FlowRestart, SigkilledTowedOversetRunResumesBitForBit) {
+  // a body grid moving through a resting background: the connectivity assembled again every
+  // step must be the one the uninterrupted run had
+  expect_resume_reproduces(std::string(CARENA_SOURCE_DIR) +
+                               "/tests/flow/cases/restart_overset_towed.toml",
+                           "overset_towed");
+}
+
 TEST(FlowRestart, ResumeWithoutCheckpointsIsAClearError) {
   const fs::path out = fs::path(CARENA_BINARY_DIR) / "test-output" / "flow-restart" / "none";
   fs::remove_all(out);
