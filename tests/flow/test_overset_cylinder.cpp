@@ -202,9 +202,9 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // overset_cylinder_towed*.toml, overset_cylinder_start*.toml): an impulsive start before the
 // wake sheds (t = 20 short, 30 full), mean Cx from t = 5 (short) or 10 (full). Seen from the
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
-// issue 3). Measured (18 Dec, short): towed 1.16065, fixed 1.16079 (0.012 %); the towed drag
-// ripples as the body crosses the background's cells (peak-to-peak 1.4 % of Cx at the end on
-// the short grids). With the background's upstream boundary 5 D ahead of the body at the end
+// issue 3). Measured (18 Dec): short towed 1.16065, fixed 1.16079 (-0.012 %); full 1.12870,
+// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (1.6 %
+// of Cx about its trend on the short grids, 0.16 % on the full ones). With the background's upstream boundary 5 D ahead of the body at the end
 // (a 35 m long background), the towed drag fell 3 % below the fixed one: the path needs room.
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   const bool full = testing::full_validation();
