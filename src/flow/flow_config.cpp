@@ -191,7 +191,8 @@ const bool declared = [] {
             .add(KeySpec::boolean("conservative", false,
                                   "mass-conserving inner fringes: their faces carry the "
                                   "interpolated flux with one correction per block that makes "
-                                  "the net flux zero (closed to the pressure correction)"))
+                                  "the net flux zero (closed to the pressure correction); "
+                                  "experimental: docs/overset.md"))
             .add(KeySpec::boolean("write_connectivity", true,
                                   "write overset/receptors.csv and overset/orphans.csv")));
   r.add(SectionSchema("flow.cavity_check",

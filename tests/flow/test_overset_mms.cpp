@@ -72,7 +72,7 @@ Errors run(int n, int m, bool conservative) {
     }
   }
   Errors e;
-  std::size_t count = 0;
+  std::size_t count = 0, worst = 0;
   const auto& lay = solver.layout();
   for (std::size_t q = 0; q < lay.size(); ++q) {
     if (!lay.owned(q) || !solver.boundaries().solved(q)) continue;
@@ -81,6 +81,7 @@ Errors run(int n, int m, bool conservative) {
     for (std::size_t c = 0; c < 3; ++c) {
       const double d = solver.velocity()[c][q] - ue[static_cast<int>(c)];
       e.u_l2 += d * d;
+      if (std::abs(d) > e.u_inf) worst = q;
       e.u_inf = std::max(e.u_inf, std::abs(d));
     }
     const double dp = solver.pressure()[q] - mm.pressure(x, solver.time());
@@ -89,6 +90,20 @@ Errors run(int n, int m, bool conservative) {
     ++count;
   }
   e.u_l2 = std::sqrt(e.u_l2 / (3.0 * static_cast<double>(count)));
+  if (std::getenv("CARENA_MMS_TRACE")) {
+    const Ijk w = lay.ijk(worst);
+    int replaced = 0;
+    for (int d = 0; d < 3; ++d)
+      for (int sg = -1; sg <= 1; sg += 2) {
+        const long nb = lay.neighbour(w, d, sg);
+        replaced += nb >= 0 && solver.boundaries().replaced(static_cast<std::size_t>(nb));
+      }
+    const Eigen::Vector3d x = solver.geometry().point(worst);
+    std::printf("largest velocity error at block %d (%d, %d, %d), x = (%.3f, %.3f, %.3f), %d "
+                "replaced neighbours, boundary neighbour %d\n",
+                w.block, w[0], w[1], w[2], x.x(), x.y(), x.z(), replaced,
+                lay.on_boundary(w) ? 1 : 0);
+  }
   e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
   e.receptors = solver.overset().receptors();
   e.orphans = solver.overset().orphans();
