@@ -200,10 +200,10 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // The body O-grid towed at 1 m/s through fluid at rest, assembled again every step, against the
 // same cylinder fixed in a stream on the same background (tests/flow/cases/
 // overset_cylinder_towed*.toml, overset_cylinder_start*.toml): an impulsive start before the
-// wake sheds (t = 20 short, 30 full), mean Cx from t = 5 (short) or 10 (full). Seen from the
+// wake sheds (t = 15 short, 30 full), mean Cx from t = 5 (short) or 10 (full). Seen from the
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
-// issue 3). Measured (18 Dec): short towed 1.16065, fixed 1.16079 (-0.012 %); full 1.12870,
-// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (1.6 %
+// issue 3). Measured (18 Dec): short towed 1.18613, fixed 1.18634 (-0.018 %); full 1.12870,
+// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (2.1 %
 // of Cx about its trend on the short grids, 0.16 % on the full ones). With the background's upstream boundary 5 D ahead of the body at the end
 // (a 35 m long background), the towed drag fell 3 % below the fixed one: the path needs room.
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
@@ -224,7 +224,7 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
                 "| run | mean Cx | Cx ripple, last 5 s | points uncovered |\n"
                 "|---|---|---|---|\n| towed | %.5f (%+.3f %%) | %.4f | %.0f |\n"
                 "| fixed | %.5f | %.4f | - |\n",
-                full ? "Full" : "Short", full ? "30" : "20", full ? "10" : "5", towed.drag,
+                full ? "Full" : "Short", full ? "30" : "15", full ? "10" : "5", towed.drag,
                 100.0 * (towed.drag / fixed.drag - 1.0), towed.ripple, towed.uncovered, fixed.drag,
                 fixed.ripple);
   testing::write_validation_section("overset_cylinder_towed", buf);
