@@ -271,19 +271,8 @@ class FlowJob : public Job {
     for (const BoundaryCondition& bc : spec_.boundaries)
       text += fmt::format(" {}:{}", bc.patch, grid::to_string(bc.kind));
     if (turbulence_) text += " turbulence " + turbulence_->state_text();
-    if (solver_->overset().any()) {  // the connectivity the saved fields are consistent with
-      const OversetSettings& o = f.overset;
-      text += fmt::format(" overset {} {} {}", o.assembly.fringe_depth, o.assembly.wall_layers,
-                          o.conservative);
-      for (const int v : o.priority) text += fmt::format(" p{}", v);
-      for (const int v : o.group) text += fmt::format(" g{}", v);
-      for (const int v : f.moving_blocks) text += fmt::format(" m{}", v);
-      double sum = 0.0;  // the blocks' positions as built
-      for (const auto& b : grid_.blocks)
-        for (int c = 0; c < 3; ++c)
-          for (const double x : b.coord(c)) sum += x * (1.0 + 0.1 * c);
-      text += fmt::format(" x{:.12e}", sum);
-    }
+    // the connectivity the saved fields are consistent with
+    if (solver_->overset().any()) text += overset_state_text(f, grid_);
     for (const Eigen::Vector3d* v :
          {&f.motion.velocity, &f.motion.angular_velocity, &f.motion.centre})
       text += fmt::format(" {} {} {}", v->x(), v->y(), v->z());
@@ -396,6 +385,8 @@ class FlowJob : public Job {
   /// Every block's fields to the writer (collective: the other ranks send theirs to rank 0).
   void write_fields(io::VtkWriter* vtk) {
     const auto& lay = solver_->layout();
+    for (std::size_t q = 0; q < iblank_.size(); ++q)  // a moving body's holes move with it
+      iblank_[q] = solver_->overset().iblank(q);
     auto full = block_fields();
     const std::size_t count = output_arrays().size();
     if (lay.ranks() > 1) {

@@ -1,5 +1,7 @@
 #include "flow/overset_report.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "core/case.hpp"
@@ -48,6 +50,20 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
                   "points cut out (inside bodies or not needed)");
   ctx.summary.set("overset_assembly_seconds", con.stats.seconds_total, "s",
                   "wall time of the domain connectivity");
+}
+
+std::string overset_state_text(const FlowSettings& f, const grid::Grid& grid) {
+  const OversetSettings& o = f.overset;
+  std::string text = fmt::format(" overset {} {} {}", o.assembly.fringe_depth,
+                                 o.assembly.wall_layers, o.conservative);
+  for (const int v : o.priority) text += fmt::format(" p{}", v);
+  for (const int v : o.group) text += fmt::format(" g{}", v);
+  for (const int v : f.moving_blocks) text += fmt::format(" m{}", v);
+  double sum = 0.0;  // the blocks' positions as built
+  for (const auto& b : grid.blocks)
+    for (int c = 0; c < 3; ++c)
+      for (const double x : b.coord(c)) sum += x * (1.0 + 0.1 * c);
+  return text + fmt::format(" x{:.12e}", sum);
 }
 
 void FringeHistory::add(const StepReport& r) {

@@ -3,6 +3,8 @@
 // orphans.csv, counts in summary.json) and the inner fringes' mass imbalance over the run.
 #pragma once
 
+#include <string>
+
 #include "core/job.hpp"
 #include "core/summary.hpp"
 #include "flow/flow_config.hpp"
@@ -22,6 +24,10 @@ void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec)
 /// Logs the connectivity's per-block counts and its orphans (a warning), writes its CSV lists
 /// into <output>/overset when `write_csv`, and puts the counts into summary.json.
 void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_csv);
+
+/// What a checkpoint's fields depend on beyond the flow settings: the overset settings, the
+/// blocks' ranks and groups, the moving blocks and the blocks' positions as built.
+std::string overset_state_text(const FlowSettings& settings, const grid::Grid& grid);
 
 /// The fringe mass imbalance of every step (StepReport::fringe_imbalance).
 class FringeHistory {
