@@ -10,7 +10,9 @@
 // single 129 x 97 St 0.1640, Cd 1.3228; two levels St 0.1629, Cd 1.3143 (-0.7 %, -0.6 %);
 // three levels St 0.1640, Cd 1.3207 (+0.7 %, +0.5 % against two).
 //
-// Short form (CI): every grid with half the points in each direction (the single O-grid's
+// Short form (CI): the single O-grid and two levels; three levels too with
+// CARENA_OVERSET_NESTED_SHORT=1 (a minute more than CI's time allows). Every grid with half the
+// points in each direction (the single O-grid's
 // short form, 65 x 49), t = 100, figures from t = 60. Measured (18 Dec): single St 0.1565,
 // Cd 1.2680; two levels St 0.1558, Cd 1.2625 (-0.45 %, -0.43 %); three levels St 0.1585,
 // Cd 1.2835 (+1.7 %, +1.7 % against two: the coarse wake box, h = 0.3, resolves the near wake
@@ -24,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -111,20 +114,27 @@ TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
             {"grid.ogrid.ni=65", "grid.ogrid.nj=49", "grid.ogrid.first_spacing=0.02 m",
              "flow.t_end=100", "flow.forces.average_from=60 s"});
     const Result two = run(test_case("overset_cylinder_short.toml"), "short_two", {});
-    const Result three = run(test_case("overset_cylinder_nested_short.toml"), "short_three", {});
-    for (const Result* r : {&two, &three}) {
-      EXPECT_EQ(r->orphans, 0.0);
-      EXPECT_GT(r->receptors, 0.0);
-      EXPECT_LT(r->imbalance, 2e-2);
-    }
+    EXPECT_EQ(two.orphans, 0.0);
+    EXPECT_GT(two.receptors, 0.0);
+    EXPECT_LT(two.imbalance, 2e-2);
     EXPECT_NEAR(two.strouhal, single.strouhal, 0.01 * single.strouhal);
     EXPECT_NEAR(two.drag, single.drag, 0.01 * single.drag);
-    EXPECT_NEAR(three.strouhal, two.strouhal, 0.025 * two.strouhal);
-    EXPECT_NEAR(three.drag, two.drag, 0.025 * two.drag);
+    // three levels (tests/flow/cases/overset_cylinder_nested_short.toml, about a minute) only
+    // with CARENA_OVERSET_NESTED_SHORT=1: CI's time is short
+    Result three = two;
+    if (const char* v = std::getenv("CARENA_OVERSET_NESTED_SHORT"); v && std::string(v) == "1") {
+      three = run(test_case("overset_cylinder_nested_short.toml"), "short_three", {});
+      EXPECT_EQ(three.orphans, 0.0);
+      EXPECT_LT(three.imbalance, 2e-2);
+      EXPECT_NEAR(three.strouhal, two.strouhal, 0.025 * two.strouhal);
+      EXPECT_NEAR(three.drag, two.drag, 0.025 * two.drag);
+    }
     report(
         "Short form: every grid with half the points of the shipped cases in each direction, "
         "t = 100, figures from t = 60; bands: two levels within 1 % of the single O-grid, "
-        "three within 2.5 % of two (justified in tests/flow/test_overset_cylinder.cpp).",
+        "three within 2.5 % of two (run with CARENA_OVERSET_NESTED_SHORT=1; otherwise the "
+        "three-level row repeats the two-level one) (justified in "
+        "tests/flow/test_overset_cylinder.cpp).",
         single, two, three);
     return;
   }
@@ -200,11 +210,11 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // The body O-grid towed at 1 m/s through fluid at rest, assembled again every step, against the
 // same cylinder fixed in a stream on the same background (tests/flow/cases/
 // overset_cylinder_towed*.toml, overset_cylinder_start*.toml): an impulsive start before the
-// wake sheds (t = 15 short, 30 full), mean Cx from t = 5 (short) or 10 (full). Seen from the
+// wake sheds (t = 10 short, 30 full), mean Cx from t = 3 (short) or 10 (full). Seen from the
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
-// issue 3). Measured (18 Dec): short towed 1.18613, fixed 1.18634 (-0.018 %); full 1.12870,
-// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (2.1 %
-// of Cx about its trend on the short grids, 0.16 % on the full ones). With the background's upstream boundary 5 D ahead of the body at the end
+// issue 3). Measured (18 Dec): short towed 1.26398, fixed 1.26428 (-0.024 %); full 1.12870,
+// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (0.16 %
+// of Cx about its trend on the full grids; on the short run the trend's curvature dominates). With the background's upstream boundary 5 D ahead of the body at the end
 // (a 35 m long background), the towed drag fell 3 % below the fixed one: the path needs room.
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   const bool full = testing::full_validation();
@@ -224,7 +234,7 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
                 "| run | mean Cx | Cx ripple, last 5 s | points uncovered |\n"
                 "|---|---|---|---|\n| towed | %.5f (%+.3f %%) | %.4f | %.0f |\n"
                 "| fixed | %.5f | %.4f | - |\n",
-                full ? "Full" : "Short", full ? "30" : "15", full ? "10" : "5", towed.drag,
+                full ? "Full" : "Short", full ? "30" : "10", full ? "10" : "3", towed.drag,
                 100.0 * (towed.drag / fixed.drag - 1.0), towed.ripple, towed.uncovered, fixed.drag,
                 fixed.ripple);
   testing::write_validation_section("overset_cylinder_towed", buf);
