@@ -37,6 +37,29 @@ BoundaryMap::BoundaryMap(
     const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity)
     : BoundaryMap(grid::single_block_grid(block), geometry, std::move(conditions), grid_velocity) {}
 
+namespace {
+/// The stored index of every point of a patch on layout block blk (none where the patch's face
+/// direction is periodic).
+template <class F>
+void for_each_patch_point(const Layout& lay, int blk, const grid::Patch& patch, F&& f) {
+  const int d = grid::face_direction(patch.face);
+  if (lay.periodic(blk, d)) return;
+  const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
+  const int t2 = 3 - d - t1;
+  const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
+  const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
+  for (int b = patch.begin[1]; b < e2; ++b) {
+    for (int a = patch.begin[0]; a < e1; ++a) {
+      std::array<int, 3> p{};
+      p[static_cast<std::size_t>(d)] = grid::face_is_max(patch.face) ? lay.n(blk, d) - 1 : 0;
+      p[static_cast<std::size_t>(t1)] = a;
+      p[static_cast<std::size_t>(t2)] = b;
+      f(lay.index(blk, p[0], p[1], p[2]));
+    }
+  }
+}
+}  // namespace
+
 BoundaryMap::BoundaryMap(
     const grid::Grid& grid, const Geometry& geometry, std::vector<BoundaryCondition> conditions,
     const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& grid_velocity)
@@ -51,21 +74,7 @@ BoundaryMap::BoundaryMap(
     const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const auto& patch : block.patches()) {
       if (patch.kind != grid::BoundaryKind::Overset) continue;
-      const int d = grid::face_direction(patch.face);
-      if (lay.periodic(blk, d)) continue;
-      const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
-      const int t2 = 3 - d - t1;
-      const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
-      const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
-      for (int b = patch.begin[1]; b < e2; ++b) {
-        for (int a = patch.begin[0]; a < e1; ++a) {
-          std::array<int, 3> p{};
-          p[static_cast<std::size_t>(d)] = grid::face_is_max(patch.face) ? lay.n(blk, d) - 1 : 0;
-          p[static_cast<std::size_t>(t1)] = a;
-          p[static_cast<std::size_t>(t2)] = b;
-          overset_face[lay.index(blk, p[0], p[1], p[2])] = 1;
-        }
-      }
+      for_each_patch_point(lay, blk, patch, [&](std::size_t q) { overset_face[q] = 1; });
     }
   }
   for (int blk = 0; blk < lay.blocks(); ++blk) {
@@ -85,50 +94,37 @@ BoundaryMap::BoundaryMap(
       const auto& bc = conditions_[static_cast<std::size_t>(cond)];
       const int d = grid::face_direction(patch.face);
       const bool hi = grid::face_is_max(patch.face);
-      if (lay.periodic(blk, d)) continue;
-      const int t1 = (d + 1) % 3 < (d + 2) % 3 ? (d + 1) % 3 : (d + 2) % 3;
-      const int t2 = 3 - d - t1;
-      const int e1 = patch.end[0] < 0 ? lay.n(blk, t1) : std::min(patch.end[0], lay.n(blk, t1));
-      const int e2 = patch.end[1] < 0 ? lay.n(blk, t2) : std::min(patch.end[1], lay.n(blk, t2));
-      for (int b = patch.begin[1]; b < e2; ++b) {
-        for (int a = patch.begin[0]; a < e1; ++a) {
-          std::array<int, 3> p{};
-          p[static_cast<std::size_t>(d)] = hi ? lay.n(blk, d) - 1 : 0;
-          p[static_cast<std::size_t>(t1)] = a;
-          p[static_cast<std::size_t>(t2)] = b;
-          const std::size_t q = lay.index(blk, p[0], p[1], p[2]);
-          if (!lay.owned(q)) continue;         // another block's point: its owner's condition holds
-          if (overset_face[q] != 0) continue;  // a receptor
-          const int pr = priority(bc.kind);
-          if (pr <= best[q]) continue;
-          best[q] = pr;
-          BoundaryPoint bp;
-          bp.node = q;
-          bp.condition = cond;
-          bp.direction = d;
-          bp.inward = hi ? -1 : 1;
-          Eigen::Vector3d nrm(geometry.b(d, 0)[q], geometry.b(d, 1)[q], geometry.b(d, 2)[q]);
-          bp.normal = -static_cast<double>(bp.inward) * nrm.normalized();
-          if (bc.kind == grid::BoundaryKind::Outflow) {
-            bp.extrapolated = true;
-          } else if (bc.kind == grid::BoundaryKind::FarField) {
-            Eigen::Vector3d u_inf =
-                bc.velocity ? bc.velocity(geometry.point(q), 0.0) : Eigen::Vector3d::Zero();
-            if (grid_velocity) u_inf -= grid_velocity(geometry.point(q));
-            bp.extrapolated = !(u_inf.dot(bp.normal) < 0.0);
-          }
-          bp.pressure = bc.pressure_condition;
-          if (bp.pressure == PressureCondition::Freestream)
-            bp.pressure =
-                bp.extrapolated ? PressureCondition::Dirichlet : PressureCondition::Neumann;
-          if (point_of_[q] >= 0) {
-            points_[static_cast<std::size_t>(point_of_[q])] = bp;
-          } else {
-            point_of_[q] = static_cast<long>(points_.size());
-            points_.push_back(bp);
-          }
+      for_each_patch_point(lay, blk, patch, [&](std::size_t q) {
+        if (!lay.owned(q)) return;         // another block's point: its owner's condition holds
+        if (overset_face[q] != 0) return;  // a receptor
+        const int pr = priority(bc.kind);
+        if (pr <= best[q]) return;
+        best[q] = pr;
+        BoundaryPoint bp;
+        bp.node = q;
+        bp.condition = cond;
+        bp.direction = d;
+        bp.inward = hi ? -1 : 1;
+        Eigen::Vector3d nrm(geometry.b(d, 0)[q], geometry.b(d, 1)[q], geometry.b(d, 2)[q]);
+        bp.normal = -static_cast<double>(bp.inward) * nrm.normalized();
+        if (bc.kind == grid::BoundaryKind::Outflow) {
+          bp.extrapolated = true;
+        } else if (bc.kind == grid::BoundaryKind::FarField) {
+          Eigen::Vector3d u_inf =
+              bc.velocity ? bc.velocity(geometry.point(q), 0.0) : Eigen::Vector3d::Zero();
+          if (grid_velocity) u_inf -= grid_velocity(geometry.point(q));
+          bp.extrapolated = !(u_inf.dot(bp.normal) < 0.0);
         }
-      }
+        bp.pressure = bc.pressure_condition;
+        if (bp.pressure == PressureCondition::Freestream)
+          bp.pressure = bp.extrapolated ? PressureCondition::Dirichlet : PressureCondition::Neumann;
+        if (point_of_[q] >= 0) {
+          points_[static_cast<std::size_t>(point_of_[q])] = bp;
+        } else {
+          point_of_[q] = static_cast<long>(points_.size());
+          points_.push_back(bp);
+        }
+      });
     }
   }
   for (std::size_t q = 0; q < lay.size(); ++q) {
