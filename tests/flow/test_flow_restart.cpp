@@ -135,9 +135,9 @@ TEST(FlowRestart, SigkilledTurbulentRunResumesBitForBit) {
 TEST(FlowRestart, SigkilledTowedOversetRunResumesBitForBit) {
   // a body grid moving through a resting background: the connectivity assembled again every
   // step must be the one the uninterrupted run had
-  expect_resume_reproduces(std::string(CARENA_SOURCE_DIR) +
-                               "/tests/flow/cases/restart_overset_towed.toml",
-                           "overset_towed");
+  expect_resume_reproduces(
+      std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_overset_towed.toml",
+      "overset_towed");
 }
 
 TEST(FlowRestart, ResumeWithoutCheckpointsIsAClearError) {

@@ -214,8 +214,9 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
 // issue 3). Measured (18 Dec): short towed 1.26398, fixed 1.26428 (-0.024 %); full 1.12870,
 // 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (0.16 %
-// of Cx about its trend on the full grids; on the short run the trend's curvature dominates). With the background's upstream boundary 5 D ahead of the body at the end
-// (a 35 m long background), the towed drag fell 3 % below the fixed one: the path needs room.
+// of Cx about its trend on the full grids; on the short run the trend's curvature dominates). With
+// the background's upstream boundary 5 D ahead of the body at the end (a 35 m long background), the
+// towed drag fell 3 % below the fixed one: the path needs room.
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   const bool full = testing::full_validation();
   const std::string suffix = full ? "" : "_short";

@@ -99,10 +99,10 @@ Errors run(int n, int m, bool conservative) {
         replaced += nb >= 0 && solver.boundaries().replaced(static_cast<std::size_t>(nb));
       }
     const Eigen::Vector3d x = solver.geometry().point(worst);
-    std::printf("largest velocity error at block %d (%d, %d, %d), x = (%.3f, %.3f, %.3f), %d "
-                "replaced neighbours, boundary neighbour %d\n",
-                w.block, w[0], w[1], w[2], x.x(), x.y(), x.z(), replaced,
-                lay.on_boundary(w) ? 1 : 0);
+    std::printf(
+        "largest velocity error at block %d (%d, %d, %d), x = (%.3f, %.3f, %.3f), %d "
+        "replaced neighbours, boundary neighbour %d\n",
+        w.block, w[0], w[1], w[2], x.x(), x.y(), x.z(), replaced, lay.on_boundary(w) ? 1 : 0);
   }
   e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
   e.receptors = solver.overset().receptors();
