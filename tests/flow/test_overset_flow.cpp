@@ -96,17 +96,28 @@ TEST(OversetFlow, RowsOfAOneCellThickSystemInterpolateLinearFieldsExactly) {
   }
 }
 
-/// A skewed cube with the rotated, warped box inside it; u = U and p = 0 imposed on the cube.
-std::unique_ptr<FlowSolver> stream(const Eigen::Vector3d& u, bool conservative, int steps,
-                                   std::vector<StepReport>* reports = nullptr) {
+/// The skewed cube of n^3 points with the rotated, warped box (n^3 points, side 0.5) centred at
+/// `centre` inside it.
+grid::Grid cube_with_box(int n, const Eigen::Vector3d& centre) {
   grid::Grid g;
-  g.blocks.push_back(test::skewed_cube(13));
-  g.blocks.push_back(test::rotated_box("box", 13, 0.5, {0.58, 0.52, 0.56}));
+  g.blocks.push_back(test::skewed_cube(n));
+  g.blocks.push_back(test::rotated_box("box", n, 0.5, centre));
+  return g;
+}
+
+/// u = U and p = 0 imposed on the cube's faces.
+BoundaryCondition uniform_inflow(const Eigen::Vector3d& u) {
   BoundaryCondition bc;
   bc.patch = "mms";
   bc.kind = grid::BoundaryKind::Inflow;
   bc.velocity = [u](const Eigen::Vector3d&, double) { return u; };
   bc.pressure_condition = PressureCondition::Dirichlet;
+  return bc;
+}
+
+/// Outer iterations and linear solves converged far below what the tests compare, the box
+/// over the cube.
+FlowSettings converged_settings() {
   FlowSettings s;
   s.nu = 0.01;
   s.dt = 0.05;
@@ -115,32 +126,28 @@ std::unique_ptr<FlowSolver> stream(const Eigen::Vector3d& u, bool conservative, 
   s.momentum.rtol = 1e-13;
   s.pressure.rtol = 1e-13;
   s.overset.priority = {0, 1};
-  s.overset.conservative = conservative;
-  auto solver = std::make_unique<FlowSolver>(g, std::vector{bc}, s);
-  solver->set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
-  for (int k = 0; k < steps; ++k) {
-    const StepReport r = solver->step();
-    if (reports) reports->push_back(r);
-  }
-  return solver;
+  return s;
 }
 
 TEST(OversetFlow, UniformStreamCrossesOverlappingCurvilinearGridsUnchanged) {
   // The discrete equations hold a uniform stream exactly on every grid (GCL), and the
   // trilinear rows reproduce it: any error would come from the coupling.
   const Eigen::Vector3d u(1.0, 0.4, -0.3);
-  const auto solver = stream(u, false, 3);
+  FlowSolver solver(cube_with_box(13, {0.58, 0.52, 0.56}), {uniform_inflow(u)},
+                    converged_settings());
+  solver.set_initial([u](const Eigen::Vector3d&, double) { return u; }, {}, 0.0);
+  for (int k = 0; k < 3; ++k) solver.step();
   double du = 0.0, p = 0.0;
-  for (std::size_t q = 0; q < solver->layout().size(); ++q) {
-    if (solver->overset().role(q) == OversetRole::Hole) continue;
+  for (std::size_t q = 0; q < solver.layout().size(); ++q) {
+    if (solver.overset().role(q) == OversetRole::Hole) continue;
     for (std::size_t c = 0; c < 3; ++c)
-      du = std::max(du, std::abs(solver->velocity()[c][q] - u[static_cast<int>(c)]));
-    p = std::max(p, std::abs(solver->pressure()[q]));
+      du = std::max(du, std::abs(solver.velocity()[c][q] - u[static_cast<int>(c)]));
+    p = std::max(p, std::abs(solver.pressure()[q]));
   }
   EXPECT_LT(du, 1e-10);
   EXPECT_LT(p, 1e-10);
-  EXPECT_GT(solver->overset().receptors(), 0u);
-  EXPECT_EQ(solver->overset().orphans(), 0u);
+  EXPECT_GT(solver.overset().receptors(), 0u);
+  EXPECT_EQ(solver.overset().orphans(), 0u);
 }
 
 TEST(OversetFlow, UniformStreamStaysUniformAroundABoxMovingThroughTheCube) {
@@ -148,22 +155,9 @@ TEST(OversetFlow, UniformStreamStaysUniformAroundABoxMovingThroughTheCube) {
   // every step, the cube's points the box leaves become receptors and then active again, and
   // a uniform stream must stay exactly uniform through all of it.
   const Eigen::Vector3d u(1.0, 0.4, -0.3);
-  grid::Grid g;
-  g.blocks.push_back(test::skewed_cube(17));
-  g.blocks.push_back(test::rotated_box("box", 17, 0.5, {0.5, 0.5, 0.56}));
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [u](const Eigen::Vector3d&, double) { return u; };
-  bc.pressure_condition = PressureCondition::Dirichlet;
-  FlowSettings s;
-  s.nu = 0.01;
-  s.dt = 0.05;
-  s.max_outer = 20;
-  s.outer_tolerance = 1e-8;
-  s.momentum.rtol = 1e-13;
-  s.pressure.rtol = 1e-13;
-  s.overset.priority = {0, 1};
+  const grid::Grid g = cube_with_box(17, {0.5, 0.5, 0.56});
+  const BoundaryCondition bc = uniform_inflow(u);
+  FlowSettings s = converged_settings();
   s.motion.velocity = {0.6, 0.2, 0.0};
   s.moving_blocks = {1};
   FlowSolver solver(g, std::vector{bc}, s);
