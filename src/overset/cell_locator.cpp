@@ -72,8 +72,7 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
       if (!inv.uvw.allFinite()) return false;
     }
     if (inv.converged && inside_unit_cube(inv.uvw, kInsideEps)) {
-      hit.cell = static_cast<std::int64_t>(cell);
-      hit.uvw = inv.uvw;
+      settle(p, c, inv.uvw, hit);
       return true;
     }
     bool moved = false;
@@ -93,8 +92,7 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
       // Two cells sending the point to each other: it sits on their shared face, within the
       // Newton tolerance; accept the nearer estimate.
       if (inv.converged && inside_unit_cube(inv.uvw, 1e-6)) {
-        hit.cell = static_cast<std::int64_t>(cell);
-        hit.uvw = inv.uvw.cwiseMax(0.0).cwiseMin(1.0);
+        settle(p, c, inv.uvw.cwiseMax(0.0).cwiseMin(1.0), hit);
         return true;
       }
       return false;
@@ -103,6 +101,27 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
     c = next;
   }
   return false;
+}
+
+void CellLocator::settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw,
+                         CellHit& hit) const {
+  // A point on a face that two cells share (within the inside tolerance) belongs to the lower
+  // one in each direction, so that the donor cell and its weights depend on the point alone,
+  // not on where the walk came from (a warm start, the previous point): the lagged and the
+  // direct assembly, and a restarted run, then agree bit for bit.
+  for (std::size_t d = 0; d < 3; ++d) {
+    if (c[d] == 0 || uvw[static_cast<Eigen::Index>(d)] > kInsideEps) continue;
+    std::array<int, 3> lower = c;
+    --lower[d];
+    const Inversion inv =
+        invert_trilinear(block_.cell_points(block_.cell_index(lower[0], lower[1], lower[2])), p);
+    if (inv.converged && inside_unit_cube(inv.uvw, kInsideEps)) {
+      c = lower;
+      uvw = inv.uvw;
+    }
+  }
+  hit.cell = static_cast<std::int64_t>(block_.cell_index(c[0], c[1], c[2]));
+  hit.uvw = uvw;
 }
 
 bool CellLocator::find(const Eigen::Vector3d& p, std::int64_t hint, CellHit& hit) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -35,6 +36,10 @@ class CellLocator {
   static constexpr double kInsideEps = 1e-9;
 
  private:
+  /// The hit for p found in cell c at uvw, moved to a lower neighbour where p lies on their
+  /// shared face.
+  void settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw,
+              CellHit& hit) const;
   BlockView block_;
   Eigen::AlignedBox3d bounds_;
   std::vector<std::int64_t> seed_cells_;
