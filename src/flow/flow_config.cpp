@@ -193,6 +193,12 @@ const bool declared = [] {
                                   "interpolated flux with one correction per block that makes "
                                   "the net flux zero (closed to the pressure correction); "
                                   "experimental: docs/overset.md"))
+            .add(KeySpec::boolean("lagged", true,
+                                  "bodies moving relative to each other: assemble the next "
+                                  "step's connectivity in its own thread during this step, "
+                                  "from the positions the motion gives at t + dt (the same "
+                                  "connectivity as a direct assembly; a step of another dt "
+                                  "assembles directly)"))
             .add(KeySpec::boolean("write_connectivity", true,
                                   "write overset/receptors.csv and overset/orphans.csv")));
   r.add(SectionSchema("flow.cavity_check",
@@ -294,6 +300,7 @@ FlowCaseSpec read_flow_config(Case& config) {
     spec.settings.overset.assembly.fringe_depth = o.integer32("fringe_depth");
     spec.settings.overset.assembly.wall_layers = o.integer32("wall_layers");
     spec.settings.overset.conservative = o.boolean("conservative");
+    spec.settings.overset.lagged = o.boolean("lagged");
     spec.write_connectivity = o.boolean("write_connectivity");
   }
 

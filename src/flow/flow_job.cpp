@@ -251,7 +251,7 @@ class FlowJob : public Job {
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
-    if (solver_->overset().any()) fringe_.report(ctx.summary, solver_->uncovered_points());
+    if (solver_->overset().any()) fringe_.report(ctx.summary, *solver_);
     if (turbulence_) turbulence_->report(ctx.summary);  // collective
     if (spec_.cavity.enabled) {
       const auto result = check_cavity(*solver_, spec_.cavity);  // collective

@@ -135,20 +135,50 @@ void FlowSolver::place_grid(double t) {
   }
 }
 
-void FlowSolver::reassemble(double t, bool fill) {
-  if (moving_.empty()) return;
+void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   const GridMotion& m = settings_.motion;
   for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
     if (!moves(static_cast<int>(gb))) continue;
     const grid::Block& from = built_.blocks[gb];
-    grid::Block& to = placed_.blocks[gb];
+    grid::Block& b = to.blocks[gb];
     for (std::size_t p = 0; p < from.size(); ++p) {
       const Eigen::Vector3d x =
           m.position({from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]}, t);
-      for (int c = 0; c < 3; ++c) to.coord(c)[p] = x[c];
+      for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
     }
   }
-  connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
+}
+
+void FlowSolver::reassemble(double t, bool fill, double next_time) {
+  if (moving_.empty()) return;
+  place_moving_blocks(t, placed_);
+  bool foreseen = false;
+  if (lagged_ && lagged_->pending()) {
+    // The positions are a function of time alone, so a connectivity assembled for this very
+    // time is the one a direct call would give.
+    auto timed = timers_.scope("overset: waiting for the lagged assembly");
+    overset::Connectivity c = lagged_->wait();
+    if (lagged_time_ == t) {
+      connectivity_ = std::move(c);
+      foreseen = true;
+    }
+  }
+  if (foreseen) {
+    ++lagged_hits_;
+  } else {
+    auto timed = timers_.scope("overset: direct assembly");
+    connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
+    ++direct_assemblies_;
+  }
+  if (settings_.overset.lagged && next_time > t) {
+    if (!lagged_) {
+      lagged_ = std::make_unique<overset::LaggedAssembler>(settings_.overset.assembly);
+      ahead_ = built_;
+    }
+    place_moving_blocks(next_time, ahead_);
+    lagged_time_ = next_time;
+    lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
+  }
   OversetRows next(placed_, geo_.layout(), connectivity_);
   const Layout& lay = geo_.layout();
   std::vector<std::size_t> uncovered;
@@ -482,7 +512,8 @@ StepReport FlowSolver::step(double dt_limit) {
   place_grid(inputs_.time);
   if (!moving_.empty()) {
     auto timed = timers_.scope("overset assembly");
-    reassemble(inputs_.time, true);
+    // the next step foreseen with the same dt (the lagged assembly's time)
+    reassemble(inputs_.time, true, inputs_.time + dt);
   }
   inputs_.grid_velocity = xdot_[0].empty() ? nullptr : &xdot_;
   inputs_.nu = &nu_;

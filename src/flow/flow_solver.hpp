@@ -24,6 +24,7 @@
 #include "flow/overset_rows.hpp"
 #include "flow/projection.hpp"
 #include "io/checkpoint.hpp"
+#include "overset/lagged_assembler.hpp"
 
 namespace carena::flow {
 
@@ -142,6 +143,10 @@ class FlowSolver {
   const OversetRows& overset() const { return overset_; }
   /// Points a moving body uncovered (holes that became receptors or active), over the run.
   long uncovered_points() const { return uncovered_; }
+  /// Relative motion: steps whose connectivity came from the lagged assembly (foreseen) and
+  /// steps assembled directly, over the run.
+  long lagged_assemblies() const { return lagged_hits_; }
+  long direct_assemblies() const { return direct_assemblies_; }
   const Layout& layout() const { return geo_.layout(); }
   const BoundaryMap& boundaries() const { return bcs_; }
   const std::array<std::vector<double>, 3>& velocity() const { return u_; }
@@ -178,7 +183,11 @@ class FlowSolver {
   /// Overset grids moving relative to each other: the connectivity at the current positions,
   /// the matrices' new patterns, and (with `fill`) the receptors' values at every time level
   /// kept and values for the points a body uncovered.
-  void reassemble(double t, bool fill);
+  /// With `next` > t and lagged assembly on, the assembly for time `next` starts in its own
+  /// thread before this returns.
+  void reassemble(double t, bool fill, double next = 0.0);
+  /// The blocks that move, as built, placed in `to` where the motion has them at time t.
+  void place_moving_blocks(double t, grid::Grid& to) const;
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
   void place_grid(double t);
   /// Throws carena::NumericalError naming step, outer iteration, block, point (i, j, k),
@@ -197,6 +206,11 @@ class FlowSolver {
   /// and per stored point whether it moves.
   grid::Grid built_, placed_;
   std::vector<char> moving_;
+  /// Lagged assembly: the thread, the grid placed at the time it assembles for, that time.
+  std::unique_ptr<overset::LaggedAssembler> lagged_;
+  grid::Grid ahead_;
+  double lagged_time_ = 0.0;
+  long lagged_hits_ = 0, direct_assemblies_ = 0;
   long uncovered_ = 0;  ///< points that were holes and are not (relative motion), all steps
   BoundaryMap bcs_;
   FlowSettings settings_;

@@ -73,9 +73,15 @@ void FringeHistory::add(const StepReport& r) {
   ++steps_;
 }
 
-void FringeHistory::report(Summary& summary, long uncovered) const {
-  summary.set("overset_uncovered_points", static_cast<double>(uncovered), "-",
+void FringeHistory::report(Summary& summary, const FlowSolver& solver) const {
+  summary.set("overset_uncovered_points", static_cast<double>(solver.uncovered_points()), "-",
               "holes a moving body left behind that became fringe or active points, all steps");
+  if (solver.lagged_assemblies() + solver.direct_assemblies() > 0) {
+    summary.set("overset_lagged_assemblies", static_cast<double>(solver.lagged_assemblies()), "-",
+                "steps whose connectivity the lagged assembly had ready");
+    summary.set("overset_direct_assemblies", static_cast<double>(solver.direct_assemblies()), "-",
+                "connectivities assembled in the step (start, restart, unforeseen dt)");
+  }
   summary.set("fringe_imbalance_max", max_, "-",
               "largest net mass flux through the inner fringes over their through-flow, as the "
               "continuity equations see it");

@@ -35,7 +35,8 @@ class FringeHistory {
   void add(const StepReport& r);
   /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json, and the points a
   /// moving body uncovered.
-  void report(Summary& summary, long uncovered) const;
+  /// The fringe figures, the points uncovered and the steps assembled lagged or directly.
+  void report(Summary& summary, const FlowSolver& solver) const;
 
  private:
   double max_ = 0.0, sum_ = 0.0, max_uncorrected_ = 0.0;

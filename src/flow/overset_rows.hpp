@@ -29,6 +29,12 @@ struct OversetSettings {
   /// flux plus one correction per grid that makes their net flux zero; the pressure correction
   /// sees them as closed (docs/overset.md). Off: every fringe face is coupled implicitly.
   bool conservative = false;
+  /// Bodies moving relative to each other: the connectivity of the next step is assembled in
+  /// its own thread (overset::LaggedAssembler) while the flow solver works on this one, from
+  /// the positions the prescribed motion gives at t + dt. A step whose time differs from the
+  /// one foreseen (a step from a target CFL, the last step clipped to t_end) assembles
+  /// directly.
+  bool lagged = true;
   /// Per grid block (empty: every block 0): a higher priority wins a point.
   std::vector<int> priority;
   /// Per grid block (empty: each block its own): blocks that move together.

@@ -233,6 +233,55 @@ TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
   EXPECT_NEAR(solver.geometry().point(w).x() - g.blocks[1].point(5, 0, 0).x(), -0.8, 1e-12);
 }
 
+TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
+  // The towed O-grid again, with the next step's connectivity assembled in its own thread
+  // during each step (the default) and directly in the step: the positions are a function of
+  // time, so every foreseen connectivity is the direct one and the fields agree bit for bit
+  // (which needs the donor cell of a point on a shared cell face to be chosen by the point, not
+  // by the warm start: CellLocator::settle). A step of another dt (here the last, shorter) is
+  // not foreseen and assembles directly.
+  const grid::Grid g = cylinder_in_background();
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  wall.kind = grid::BoundaryKind::Wall;
+  BoundaryCondition far;
+  far.patch = "farfield";
+  far.kind = grid::BoundaryKind::FarField;
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.1;
+  s.max_outer = 4;
+  s.overset.priority = {0, 1};
+  s.motion.velocity = {-1.0, 0.0, 0.0};
+  s.moving_blocks = {1};
+  const auto run = [&](bool lagged) {
+    FlowSettings t = s;
+    t.overset.lagged = lagged;
+    auto solver = std::make_unique<FlowSolver>(g, std::vector{wall, far}, t);
+    solver->set_initial({}, {}, 0.0);
+    for (int k = 0; k < 5; ++k) solver->step();
+    solver->step(0.05);  // what is left of the run: a shorter step
+    return solver;
+  };
+  const auto lagged = run(true);
+  const auto direct = run(false);
+  EXPECT_EQ(lagged->lagged_assemblies(), 4);  // steps 2 to 5
+  EXPECT_EQ(lagged->direct_assemblies(), 3);  // set_initial, step 1, the short last step
+  EXPECT_EQ(direct->lagged_assemblies(), 0);
+  EXPECT_EQ(direct->direct_assemblies(), 7);
+  EXPECT_GT(lagged->uncovered_points(), 0);
+  EXPECT_EQ(lagged->uncovered_points(), direct->uncovered_points());
+  std::size_t differ = 0;
+  for (std::size_t q = 0; q < lagged->layout().size(); ++q) {
+    differ += lagged->pressure()[q] != direct->pressure()[q];
+    for (std::size_t c = 0; c < 3; ++c)
+      differ += lagged->velocity()[c][q] != direct->velocity()[c][q];
+    differ += lagged->overset().iblank(q) != direct->overset().iblank(q);
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_DOUBLE_EQ(lagged->time(), 0.55);
+}
+
 TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
   // A box whose downstream face is the domain's far field (as the background's): the points
   // where that face meets its overset faces are receptors, not boundary points (a review found
