@@ -81,6 +81,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
           settings_.overset.assembly.fringe_depth, need,
           need == 3 ? " with the fourth-order convection ([flow.overset] fringe_depth = 3)" : ""));
     connectivity_ = assembler_.assemble(overset_views(grid, settings_.overset));
+    // The lagged assembler starts from this state: its group connectivity is then cached from
+    // the same positions (those as built) as the direct one's, also after a restart.
+    if (settings_.overset.lagged && settings_.motion.moving() && !settings_.moving_blocks.empty())
+      lagged_ = std::make_unique<overset::LaggedAssembler>(assembler_);
     overset_ = OversetRows(grid, geo_.layout(), connectivity_);
     bcs_.set_overset(&overset_);
   }
@@ -149,7 +153,7 @@ void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   }
 }
 
-void FlowSolver::reassemble(double t, bool fill, double next_time) {
+void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time) {
   if (moving_.empty()) return;
   place_moving_blocks(t, placed_);
   bool foreseen = false;
@@ -170,13 +174,10 @@ void FlowSolver::reassemble(double t, bool fill, double next_time) {
     connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
     ++direct_assemblies_;
   }
-  if (settings_.overset.lagged && next_time > t) {
-    if (!lagged_) {
-      lagged_ = std::make_unique<overset::LaggedAssembler>(settings_.overset.assembly);
-      ahead_ = built_;
-    }
-    place_moving_blocks(next_time, ahead_);
-    lagged_time_ = next_time;
+  if (lagged_ && next_time) {
+    if (ahead_.blocks.empty()) ahead_ = built_;
+    place_moving_blocks(*next_time, ahead_);
+    lagged_time_ = *next_time;
     lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
   }
   OversetRows next(placed_, geo_.layout(), connectivity_);
@@ -512,8 +513,12 @@ StepReport FlowSolver::step(double dt_limit) {
   place_grid(inputs_.time);
   if (!moving_.empty()) {
     auto timed = timers_.scope("overset assembly");
-    // the next step foreseen with the same dt (the lagged assembly's time)
-    reassemble(inputs_.time, true, inputs_.time + dt);
+    // The next step foreseen with the same dt (the lagged assembly's time): not when dt
+    // follows a target CFL, nor when the next step is the last or shortened to land on the
+    // end (what is left after it below 2 dt).
+    std::optional<double> next;
+    if (settings_.cfl <= 0.0 && dt_limit - dt >= 2.0 * dt) next = inputs_.time + dt;
+    reassemble(inputs_.time, true, next);
   }
   inputs_.grid_velocity = xdot_[0].empty() ? nullptr : &xdot_;
   inputs_.nu = &nu_;

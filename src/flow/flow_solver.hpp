@@ -183,9 +183,9 @@ class FlowSolver {
   /// Overset grids moving relative to each other: the connectivity at the current positions,
   /// the matrices' new patterns, and (with `fill`) the receptors' values at every time level
   /// kept and values for the points a body uncovered.
-  /// With `next` > t and lagged assembly on, the assembly for time `next` starts in its own
+  /// With a `next` time and lagged assembly on, the assembly for time `next` starts in its own
   /// thread before this returns.
-  void reassemble(double t, bool fill, double next = 0.0);
+  void reassemble(double t, bool fill, std::optional<double> next = std::nullopt);
   /// The blocks that move, as built, placed in `to` where the motion has them at time t.
   void place_moving_blocks(double t, grid::Grid& to) const;
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
@@ -206,7 +206,8 @@ class FlowSolver {
   /// and per stored point whether it moves.
   grid::Grid built_, placed_;
   std::vector<char> moving_;
-  /// Lagged assembly: the thread, the grid placed at the time it assembles for, that time.
+  /// Lagged assembly (relative motion with [flow.overset] lagged): the assembler in its own
+  /// thread, the grid placed at the time it assembles for, that time.
   std::unique_ptr<overset::LaggedAssembler> lagged_;
   grid::Grid ahead_;
   double lagged_time_ = 0.0;

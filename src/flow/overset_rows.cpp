@@ -43,11 +43,16 @@ std::vector<overset::BlockView> overset_views(const grid::Grid& grid,
     overset::BlockView v =
         overset::view_of(block, settings.group.empty() ? static_cast<int>(b) : settings.group[b],
                          settings.priority.empty() ? 0 : settings.priority[b]);
-    // A grid without an overset outer boundary is a background: its walls bound the domain (a
-    // channel's, a tank's) and cut no holes. A body's grid always ends in an overset boundary.
-    v.cuts_holes = !v.outer.empty();
     views.push_back(std::move(v));
   }
+  // A group without an overset outer boundary is a background: its walls bound the domain (a
+  // channel's, a tank's) and cut no holes. A body's grids always end in an overset boundary,
+  // though not each of them (a body of several blocks: the wall block inside, joined by an
+  // interface to the block that ends in the overset boundary).
+  for (auto& v : views)
+    v.cuts_holes = std::any_of(views.begin(), views.end(), [&](const overset::BlockView& o) {
+      return o.group == v.group && !o.outer.empty();
+    });
   return views;
 }
 

@@ -22,6 +22,26 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
   bounds_.min().array() -= pad;
   bounds_.max().array() += pad;
   const std::array<int, 3> nc{block_.dims[0] - 1, block_.dims[1] - 1, block_.dims[2] - 1};
+  // Seams (an O-grid's first and last planes in i at the same points): their cells are
+  // neighbours across the seam.
+  const double same = 1e-12 * bounds_.diagonal().norm();
+  for (std::size_t d = 0; d < 3; ++d) {
+    if (nc[d] < 2) continue;
+    bool coincide = true;
+    const std::size_t ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
+    for (int b = 0; b < block_.dims[tb] && coincide; ++b)
+      for (int a = 0; a < block_.dims[ta] && coincide; ++a) {
+        std::array<int, 3> lo{}, hi{};
+        lo[d] = 0;
+        hi[d] = nc[d];
+        lo[ta] = hi[ta] = a;
+        lo[tb] = hi[tb] = b;
+        coincide = (block_.point(block_.index(lo[0], lo[1], lo[2])) -
+                    block_.point(block_.index(hi[0], hi[1], hi[2])))
+                       .norm() <= same;
+      }
+    seam_[d] = coincide;
+  }
   std::array<int, 3> s{};
   for (std::size_t d = 0; d < 3; ++d) s[d] = std::max(1, std::min(stride, nc[d] / 2));
   // Seed centres, then the rejection radius: a point inside cell c lies within the cell's
@@ -90,9 +110,19 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
     const auto next_cell = static_cast<std::int64_t>(block_.cell_index(next[0], next[1], next[2]));
     if (next_cell == previous) {
       // Two cells sending the point to each other: it sits on their shared face, within the
-      // Newton tolerance; accept the nearer estimate.
-      if (inv.converged && inside_unit_cube(inv.uvw, 1e-6)) {
-        settle(p, c, inv.uvw.cwiseMax(0.0).cwiseMin(1.0), hit);
+      // Newton tolerance. The lower of the two takes it if it is inside by the looser
+      // tolerance (whichever way the walk came), else this one.
+      constexpr double kLoose = 1e-6;
+      if (next_cell < static_cast<std::int64_t>(cell)) {
+        const Inversion lower =
+            invert_trilinear(block_.cell_points(static_cast<std::size_t>(next_cell)), p);
+        if (lower.converged && inside_unit_cube(lower.uvw, kLoose)) {
+          settle(p, next, lower.uvw.cwiseMax(0.0).cwiseMin(1.0), hit, kLoose);
+          return true;
+        }
+      }
+      if (inv.converged && inside_unit_cube(inv.uvw, kLoose)) {
+        settle(p, c, inv.uvw.cwiseMax(0.0).cwiseMin(1.0), hit, kLoose);
         return true;
       }
       return false;
@@ -104,18 +134,20 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
 }
 
 void CellLocator::settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw,
-                         CellHit& hit) const {
+                         CellHit& hit, double eps) const {
   // A point on a face that two cells share (within the inside tolerance) belongs to the lower
-  // one in each direction, so that the donor cell and its weights depend on the point alone,
-  // not on where the walk came from (a warm start, the previous point): the lagged and the
-  // direct assembly, and a restarted run, then agree bit for bit.
+  // one in each direction (across a seam, the last cell), so that the donor cell and its
+  // weights depend on the point alone, not on where the walk came from (a warm start, the
+  // previous point): the lagged and the direct assembly, and a restarted run, then agree bit
+  // for bit.
   for (std::size_t d = 0; d < 3; ++d) {
-    if (c[d] == 0 || uvw[static_cast<Eigen::Index>(d)] > kInsideEps) continue;
+    if (uvw[static_cast<Eigen::Index>(d)] > eps) continue;
+    if (c[d] == 0 && !seam_[d]) continue;
     std::array<int, 3> lower = c;
-    --lower[d];
+    lower[d] = c[d] == 0 ? block_.dims[d] - 2 : c[d] - 1;
     const Inversion inv =
         invert_trilinear(block_.cell_points(block_.cell_index(lower[0], lower[1], lower[2])), p);
-    if (inv.converged && inside_unit_cube(inv.uvw, kInsideEps)) {
+    if (inv.converged && inside_unit_cube(inv.uvw, eps)) {
       c = lower;
       uvw = inv.uvw;
     }

@@ -38,8 +38,9 @@ class CellLocator {
  private:
   /// The hit for p found in cell c at uvw, moved to a lower neighbour where p lies on their
   /// shared face.
-  void settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw,
-              CellHit& hit) const;
+  void settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw, CellHit& hit,
+              double eps = kInsideEps) const;
+  std::array<bool, 3> seam_{false, false, false};  ///< first and last planes coincide
   BlockView block_;
   Eigen::AlignedBox3d bounds_;
   std::vector<std::int64_t> seed_cells_;

@@ -6,6 +6,8 @@ namespace carena::overset {
 
 LaggedAssembler::LaggedAssembler(AssemblyOptions options) : assembler_(options) {}
 
+LaggedAssembler::LaggedAssembler(const Assembler& assembler) : assembler_(assembler) {}
+
 LaggedAssembler::~LaggedAssembler() {
   if (thread_.joinable()) thread_.join();
 }

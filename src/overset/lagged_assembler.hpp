@@ -15,6 +15,10 @@ namespace carena::overset {
 class LaggedAssembler {
  public:
   explicit LaggedAssembler(AssemblyOptions options = {});
+  /// Starts from a copy of `assembler`, its caches included: the group connectivity it cached
+  /// (from the positions of its first call) is then the same in both, so the lagged and the
+  /// direct assembly agree bit for bit for bodies of several blocks too.
+  explicit LaggedAssembler(const Assembler& assembler);
   ~LaggedAssembler();
   LaggedAssembler(const LaggedAssembler&) = delete;
   LaggedAssembler& operator=(const LaggedAssembler&) = delete;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace carena::overset {
 
@@ -41,10 +42,20 @@ Inversion invert_trilinear(const CellPoints& x, const Eigen::Vector3d& p,
   r.uvw = start;
   Eigen::Vector3d res = p - trilinear_map(x, r.uvw);
   double res_norm = res.norm();
+  // The parametric coordinates cannot be resolved below the coordinates' own round-off,
+  // eps |x| / h: a small cell far from the origin (a ship's near-wall cell at 100 m) stops
+  // there, not at `tol`.
+  double magnitude = p.cwiseAbs().maxCoeff();
+  for (const auto& q : x) magnitude = std::max(magnitude, q.cwiseAbs().maxCoeff());
   for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
     const Eigen::Matrix3d jac = trilinear_jacobian(x, r.uvw);
     const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jac);
     if (!(std::abs(lu.determinant()) > 0.0)) return r;  // singular (collapsed) cell
+    if (r.iterations == 1) {
+      const double h = jac.colwise().norm().minCoeff();
+      if (h > 0.0)
+        tol = std::max(tol, 64.0 * std::numeric_limits<double>::epsilon() * magnitude / h);
+    }
     Eigen::Vector3d step = lu.solve(res);
     if (!step.allFinite()) return r;
     if (step.cwiseAbs().maxCoeff() < tol) {  // converged: take the last correction in full

@@ -26,7 +26,9 @@ Eigen::Vector3d trilinear_map(const CellPoints& x, const Eigen::Vector3d& uvw);
 Eigen::Matrix3d trilinear_jacobian(const CellPoints& x, const Eigen::Vector3d& uvw);
 
 /// Solves x(u, v, w) = p by damped Newton iterations from `start` until the parametric
-/// correction is below `tol` (max norm). The parametric coordinates are kept within
+/// correction is below `tol` (max norm), or below the round-off of the coordinates,
+/// 64 eps max|x| / h (h the cell's shortest edge), where that is larger. The parametric coordinates
+/// are kept within
 /// [-limit, 1 + limit] so that points far outside the cell return a bounded estimate (with
 /// converged = false when they cannot be reached), which a stencil walk uses as a direction.
 Inversion invert_trilinear(const CellPoints& x, const Eigen::Vector3d& p,

@@ -233,27 +233,13 @@ TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
   EXPECT_NEAR(solver.geometry().point(w).x() - g.blocks[1].point(5, 0, 0).x(), -0.8, 1e-12);
 }
 
-TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
-  // The towed O-grid again, with the next step's connectivity assembled in its own thread
-  // during each step (the default) and directly in the step: the positions are a function of
-  // time, so every foreseen connectivity is the direct one and the fields agree bit for bit
-  // (which needs the donor cell of a point on a shared cell face to be chosen by the point, not
-  // by the warm start: CellLocator::settle). A step of another dt (here the last, shorter) is
-  // not foreseen and assembles directly.
-  const grid::Grid g = cylinder_in_background();
+void expect_lagged_equals_direct(const grid::Grid& g, const FlowSettings& s) {
   BoundaryCondition wall;
   wall.patch = "wall";
   wall.kind = grid::BoundaryKind::Wall;
   BoundaryCondition far;
   far.patch = "farfield";
   far.kind = grid::BoundaryKind::FarField;
-  FlowSettings s;
-  s.nu = 0.01;
-  s.dt = 0.1;
-  s.max_outer = 4;
-  s.overset.priority = {0, 1};
-  s.motion.velocity = {-1.0, 0.0, 0.0};
-  s.moving_blocks = {1};
   const auto run = [&](bool lagged) {
     FlowSettings t = s;
     t.overset.lagged = lagged;
@@ -280,6 +266,42 @@ TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
   }
   EXPECT_EQ(differ, 0u);
   EXPECT_DOUBLE_EQ(lagged->time(), 0.55);
+}
+
+TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
+  // The towed O-grid again, with the next step's connectivity assembled in its own thread
+  // during each step (the default) and directly in the step: the positions are a function of
+  // time, so every foreseen connectivity is the direct one and the fields agree bit for bit.
+  // That needs the donor cell of a point on a shared cell face, the O-grid's seam included, to
+  // be chosen by the point, not by the warm start (CellLocator::settle). A step of another dt
+  // (here the last, shorter) is not foreseen and assembles directly.
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.1;
+  s.max_outer = 4;
+  s.overset.priority = {0, 1};
+  s.motion.velocity = {-1.0, 0.0, 0.0};
+  s.moving_blocks = {1};
+  expect_lagged_equals_direct(cylinder_in_background(), s);
+  // A body of two blocks moving as one group: the O-grid and an overlapping collar around it
+  // (r 1.2 to 2.2, one cell thick too), each interpolating from the other, the collar from the
+  // background. The group's internal connectivity is cached from the positions as built, in
+  // the lagged assembler as in the direct one (a fresh lagged assembler caches it at t = 2 dt
+  // and differs in the last bits).
+  grid::Grid g = cylinder_in_background();
+  g.blocks.push_back(overset::testing::ogrid_block("collar", 0, 0, 1.2, 2.2, 61, 11, 0, 0.1, 2));
+  grid::Block& collar = g.blocks.back();
+  collar.patches().clear();
+  collar.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+  collar.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  collar.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
+  collar.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
+  collar.set_face(grid::Face::JMin, grid::BoundaryKind::Overset, "overset");
+  collar.set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+  s.overset.priority = {0, 2, 1};
+  s.overset.group = {0, 1, 1};
+  s.moving_blocks = {1, 2};
+  expect_lagged_equals_direct(g, s);
 }
 
 TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
