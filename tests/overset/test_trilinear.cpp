@@ -76,6 +76,27 @@ TEST(Trilinear, NewtonInvertsSkewedCellsAndReproducesLinearFields) {
   EXPECT_LE(worst_iterations, 12);
 }
 
+TEST(Trilinear, SmallCellsFarFromTheOriginConvergeAtTheirRoundOff) {
+  // A 10 um cube 100 m from the origin (a ship's near-wall cell): the coordinates' round-off,
+  // eps |x| / h = 2e-9 in u, is far above the 1e-12 tolerance, which Newton can then never
+  // meet. It must stop converged at the round-off instead, with the point found inside.
+  const double h = 1e-5;
+  const Eigen::Vector3d o(100.0, -40.0, 7.0);
+  CellPoints x;
+  for (std::size_t n = 0; n < 8; ++n)
+    x[n] = o + h * Eigen::Vector3d(static_cast<double>(n & 1), static_cast<double>((n >> 1) & 1),
+                                   1.1 * static_cast<double>((n >> 2) & 1));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> in(0.0, 1.0);
+  for (int m = 0; m < 200; ++m) {
+    const Eigen::Vector3d uvw(in(rng), in(rng), in(rng));
+    const Inversion r = invert_trilinear(x, trilinear_map(x, uvw));
+    ASSERT_TRUE(r.converged) << m;
+    EXPECT_LT((r.uvw - uvw).cwiseAbs().maxCoeff(), 1e-7) << m;  // 50 times the round-off
+    EXPECT_TRUE(inside_unit_cube(r.uvw, 1e-7)) << m;
+  }
+}
+
 TEST(Trilinear, PointsOutsideGiveCoordinatesOutsideTheUnitCube) {
   CellPoints x;
   for (std::size_t n = 0; n < 8; ++n) {
