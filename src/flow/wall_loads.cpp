@@ -6,6 +6,7 @@
 #include <array>
 
 #include "core/error.hpp"
+#include "overset/surface_weights.hpp"
 
 namespace carena::flow {
 
@@ -76,11 +77,21 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
   const auto& p = solver.pressure();
   const VelocityDifferences du = velocity_differences(solver);
 
-  forces::Loads total;
+  // The nodes of every wall patch held here (all of them when overset walls may overlap, to
+  // rank them; else the chosen ones), as forces::integrate takes them.
+  struct PatchNodes {
+    forces::SurfaceNodes nodes;
+    int sign = 1;  ///< +1 when x_u x x_v points into the fluid
+    int grid_block = 0;
+    bool chosen = false;
+  };
+  const bool overset = solver.overset().any();
+  std::vector<PatchNodes> walls;
   for (int blk = 0; blk < lay.blocks(); ++blk) {
     const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
     for (const grid::Patch& patch : block.patches()) {
-      if (!chosen(spec, patch)) continue;
+      const bool take = chosen(spec, patch);
+      if (!take && !(overset && patch.kind == grid::BoundaryKind::Wall)) continue;
       const int d = grid::face_direction(patch.face);
       const bool max_face = grid::face_is_max(patch.face);
       const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
@@ -89,15 +100,16 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
       // so a face split into adjacent wall patches should share the boundary point.
       const int e1 = patch.end[0] < 0 ? block.dim(t1) : std::min(patch.end[0], block.dim(t1));
       const int e2 = patch.end[1] < 0 ? block.dim(t2) : std::min(patch.end[1], block.dim(t2));
-      forces::SurfaceNodes s;
+      PatchNodes w;
+      forces::SurfaceNodes& s = w.nodes;
       s.nu = e1 - b1;
       s.nv = e2 - b2;
       if (s.nu < 2 || s.nv < 2) continue;  // a line or a point carries no area
       for (int v = b2; v < e2; ++v) {
-        for (int w = b1; w < e1; ++w) {
+        for (int u = b1; u < e1; ++u) {
           std::array<int, 3> ijk{};
           ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
-          ijk[static_cast<std::size_t>(t1)] = w;
+          ijk[static_cast<std::size_t>(t1)] = u;
           ijk[static_cast<std::size_t>(t2)] = v;
           s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2]), lay.grid_block(blk)));
           // The stored point (periodic planes map back to plane 0).
@@ -109,10 +121,51 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
       // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
       // rejects other grids); the fluid lies toward increasing xi^d on a min face.
       const double into_fluid = (max_face ? -1.0 : 1.0) * (d == 1 ? -1.0 : 1.0);
-      // the moment centre moves with the body whose wall this is
-      total += forces::integrate(s, into_fluid > 0 ? 1 : -1,
-                                 solver.moved(spec.centre, lay.grid_block(blk)));
+      w.sign = into_fluid > 0 ? 1 : -1;
+      w.grid_block = lay.grid_block(blk);
+      w.chosen = take;
+      walls.push_back(std::move(w));
     }
+  }
+  // Overlapping walls of overset grids (a hull's and an appendage's, a body covered by two
+  // grids): each wall cell's share of the surface that no better-ranked wall covers, after
+  // USURP (overset::overlap_weights), so that nothing counts twice. The block's overset
+  // priority ranks its walls.
+  std::vector<std::vector<double>> weights(walls.size());
+  if (overset && walls.size() > 1) {
+    std::vector<overset::SurfaceGrid> surfaces;
+    const auto& priority = solver.settings().overset.priority;
+    for (const PatchNodes& w : walls) {
+      overset::SurfaceGrid g;
+      g.ni = w.nodes.nu;
+      g.nj = w.nodes.nv;
+      g.rank = priority.empty() ? 0 : priority[static_cast<std::size_t>(w.grid_block)];
+      g.points = w.nodes.x;
+      if (w.sign < 0)  // area vectors into the fluid: reverse each row
+        for (int b = 0; b < g.nj; ++b) {
+          const auto row = g.points.begin() + static_cast<std::ptrdiff_t>(b) * g.ni;
+          std::reverse(row, row + g.ni);
+        }
+      surfaces.push_back(std::move(g));
+    }
+    const auto faces = overset::overlap_weights(surfaces);
+    for (std::size_t m = 0; m < walls.size(); ++m) {
+      const int ni = surfaces[m].ni;
+      weights[m].resize(faces[m].size());
+      for (std::size_t f = 0; f < faces[m].size(); ++f) {
+        const auto a = static_cast<int>(f % static_cast<std::size_t>(ni - 1));
+        const auto b = static_cast<int>(f / static_cast<std::size_t>(ni - 1));
+        const int u = walls[m].sign < 0 ? ni - 2 - a : a;
+        weights[m][static_cast<std::size_t>(u + (ni - 1) * b)] = faces[m][f];
+      }
+    }
+  }
+  forces::Loads total;
+  for (std::size_t m = 0; m < walls.size(); ++m) {
+    if (!walls[m].chosen) continue;
+    // the moment centre moves with the body whose wall this is
+    total += forces::integrate(walls[m].nodes, walls[m].sign,
+                               solver.moved(spec.centre, walls[m].grid_block), weights[m]);
   }
   // Over the ranks (collective): each holds its own blocks' walls.
   for (Eigen::Vector3d* v :

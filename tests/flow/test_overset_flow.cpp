@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "../overset/grids.hpp"
 #include "core/error.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/wall_loads.hpp"
 #include "mms_solution.hpp"
 #include "overset_grids.hpp"
 
@@ -302,6 +304,56 @@ TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
   s.overset.group = {0, 1, 1};
   s.moving_blocks = {1, 2};
   expect_lagged_equals_direct(g, s);
+}
+
+TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
+  // The cylinder (r = 0.5, span 0.1) covered twice: the O-grid of 49 points around (priority
+  // 2) and a second one of 37 (priority 1) of the same body (one group), in the background.
+  // With p = x the pressure force is F_x = -int x n_x dA = -pi r^2 span (minus the volume) and
+  // the wetted area 2 pi r span. Summed plainly both would come out twice; with the overlap
+  // weights the better wall counts and the other only where it is not covered, so the figures
+  // are those of one facetted surface: within 0.5 %, four times the facet error of the
+  // 37-point polygon ((pi / 36)^2 / 6 = 0.13 %), far from the factor 2.
+  grid::Grid g = cylinder_in_background();
+  g.blocks.push_back(
+      overset::testing::ogrid_block("second", 0, 0, 0.5, 1.3, 37, 13, 0, 0.1, 2, 1.1));
+  grid::Block& second = g.blocks.back();
+  second.patches().clear();
+  second.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+  second.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  second.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
+  second.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
+  second.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "second wall");
+  second.set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  wall.kind = grid::BoundaryKind::Wall;
+  BoundaryCondition wall2 = wall;
+  wall2.patch = "second wall";
+  BoundaryCondition far;
+  far.patch = "farfield";
+  far.kind = grid::BoundaryKind::FarField;
+  FlowSettings s;
+  s.nu = 0.01;
+  s.overset.priority = {0, 2, 1};
+  s.overset.group = {0, 1, 1};
+  FlowSolver solver(g, {wall, wall2, far}, s);
+  solver.set_initial(
+      {}, [](const Eigen::Vector3d& x, double) { return x.x(); }, 0.0);
+  constexpr double kPi = std::numbers::pi;
+  const double r = 0.5, span = 0.1;
+  WallLoadsSpec spec;  // every wall
+  const forces::Loads both = wall_loads(solver, g, spec);
+  EXPECT_NEAR(both.area, 2.0 * kPi * r * span, 5e-3 * 2.0 * kPi * r * span);
+  EXPECT_NEAR(both.pressure_force.x(), -kPi * r * r * span, 5e-3 * kPi * r * r * span);
+  EXPECT_NEAR(both.pressure_force.y(), 0.0, 1e-3 * kPi * r * r * span);
+  // the covered wall alone: next to nothing of it is left (the facets' mismatch)
+  spec.patches = {"second wall"};
+  const forces::Loads covered = wall_loads(solver, g, spec);
+  EXPECT_LT(covered.area, 5e-3 * both.area);
+  spec.patches = {"wall"};
+  const forces::Loads better = wall_loads(solver, g, spec);
+  EXPECT_NEAR(better.area + covered.area, both.area, 1e-12);
 }
 
 TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
