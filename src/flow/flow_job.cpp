@@ -233,6 +233,7 @@ class FlowJob : public Job {
         break;
       }
     }
+    solver_->end_lagged_assembly();  // no thread left running (plots fork the process)
     write_fields(vtk.get());
     if (spec_.checkpoint_interval > 0) write_checkpoint(checkpoints);  // the final state
     for (const auto& [name, rec] : solver_->timers().records()) ctx.timers.add(name, rec.seconds);

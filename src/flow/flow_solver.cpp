@@ -153,6 +153,10 @@ void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   }
 }
 
+void FlowSolver::end_lagged_assembly() {
+  if (lagged_ && lagged_->pending()) (void)lagged_->wait();
+}
+
 void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time) {
   if (moving_.empty()) return;
   place_moving_blocks(t, placed_);

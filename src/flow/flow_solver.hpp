@@ -146,6 +146,8 @@ class FlowSolver {
   /// Relative motion: steps whose connectivity came from the lagged assembly (foreseen) and
   /// steps assembled directly, over the run.
   long lagged_assemblies() const { return lagged_hits_; }
+  /// Waits for a foreseen assembly still running and drops it (a run that stops early).
+  void end_lagged_assembly();
   long direct_assemblies() const { return direct_assemblies_; }
   const Layout& layout() const { return geo_.layout(); }
   const BoundaryMap& boundaries() const { return bcs_; }
