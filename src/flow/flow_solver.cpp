@@ -65,21 +65,24 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
-  if (has_symmetry_ && !settings_.motion.angular_velocity.isZero(0.0))
+  if (has_symmetry_ && !settings_.motion.angular_velocity.isZero(0.0)) {
     throw Error("block '" + block_name_ +
                 "': a symmetry plane cannot rotate with the grid (symmetry planes must stay "
                 "normal to a coordinate axis)");
+  }
   if (has_overset_patches(grid)) {
-    if (geo_.layout().ranks() > 1)
+    if (geo_.layout().ranks() > 1) {
       throw Error("flow: overset grids run on one process (blocks '" + block_name_ +
                   "'); run without mpirun");
+    }
     // second-order upwind and the cross derivatives reach 2 points; the fourth-order scheme 3
     const int need = settings_.scheme == ConvectionScheme::FourthOrderUpwindBiased ? 3 : 2;
-    if (settings_.overset.assembly.fringe_depth < need)
+    if (settings_.overset.assembly.fringe_depth < need) {
       throw Error(fmt::format(
           "flow: overset fringe depth {} is below the {} layers the solver's stencils need{}",
           settings_.overset.assembly.fringe_depth, need,
           need == 3 ? " with the fourth-order convection ([flow.overset] fringe_depth = 3)" : ""));
+    }
     connectivity_ = assembler_.assemble(overset_views(grid, settings_.overset));
     // The lagged assembler starts from this state: its group connectivity is then cached from
     // the same positions (those as built) as the direct one's, also after a restart.
@@ -90,9 +93,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   }
   if (settings_.motion.moving() && !settings_.moving_blocks.empty()) {
     const Layout& lay = geo_.layout();
-    for (const int b : settings_.moving_blocks)
+    for (const int b : settings_.moving_blocks) {
       if (b < 0 || b >= static_cast<int>(grid.blocks.size()))
         throw Error(fmt::format("flow: moving block {} is not a block of the grid", b));
+    }
     moving_.assign(n, 0);
     bool all = true;
     for (std::size_t q = 0; q < n; ++q) {
@@ -100,19 +104,21 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       all = all && moving_[q] != 0;
     }
     if (!all) {
-      if (!overset_.any())
+      if (!overset_.any()) {
         throw Error(
             "flow: [flow.motion] blocks moves some blocks relative to the others, which "
             "needs overset grids (blocks '" +
             block_name_ + "' have no overset patch)");
+      }
       for (const BoundaryPoint& bp : bcs_.points()) {
         const auto kind = bcs_.conditions()[static_cast<std::size_t>(bp.condition)].kind;
-        if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall)
+        if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall) {
           throw Error(
               "flow: a block that moves relative to the others may carry only walls and "
               "overset boundaries; its patch '" +
               bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch + "' is a " +
               grid::to_string(kind));
+        }
       }
       built_ = grid;
       placed_ = grid;
@@ -164,7 +170,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   if (lagged_ && lagged_->pending()) {
     // The positions are a function of time alone, so a connectivity assembled for this very
     // time is the one a direct call would give.
-    auto timed = timers_.scope("overset: waiting for the lagged assembly");
+    auto timed = timers_.scope("overset assembly: of it, waiting for the lagged one");
     overset::Connectivity c = lagged_->wait();
     if (lagged_time_ == t) {
       connectivity_ = std::move(c);
@@ -174,7 +180,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   if (foreseen) {
     ++lagged_hits_;
   } else {
-    auto timed = timers_.scope("overset: direct assembly");
+    auto timed = timers_.scope("overset assembly: of it, direct assembly");
     connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
     ++direct_assemblies_;
   }
@@ -187,9 +193,10 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   OversetRows next(placed_, geo_.layout(), connectivity_);
   const Layout& lay = geo_.layout();
   std::vector<std::size_t> uncovered;
-  for (std::size_t q = 0; q < lay.size(); ++q)
+  for (std::size_t q = 0; q < lay.size(); ++q) {
     if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
       uncovered.push_back(q);
+  }
   overset_ = std::move(next);
   if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
     projection_->rebuild();
@@ -321,9 +328,10 @@ void FlowSolver::update_contravariant() {
 
 void FlowSolver::set_eddy_viscosity(const std::vector<double>& nu_t) {
   const std::size_t n = geo_.layout().size();
-  if (nu_t.size() != n)
+  if (nu_t.size() != n) {
     throw Error(
         fmt::format("flow: the eddy viscosity has {} values for {} stored points", nu_t.size(), n));
+  }
   for (std::size_t q = 0; q < n; ++q) nu_[q] = settings_.nu + nu_t[q];
   geo_.layout().exchange(nu_);
   variable_viscosity_ = true;
@@ -442,9 +450,10 @@ void FlowSolver::check_fields(const char* where) const {
   std::string bad;
   for (std::size_t q = 0; q < n && bad.empty(); ++q) {
     if (!lay.real(q)) continue;
-    for (std::size_t c = 0; c < 3 && bad.empty(); ++c)
+    for (std::size_t c = 0; c < 3 && bad.empty(); ++c) {
       if (!std::isfinite(u_[c][q]))
         bad = describe(q, fmt::format("velocity component {} is {}", "xyz"[c], u_[c][q]));
+    }
     if (bad.empty() && !std::isfinite(p_[q]))
       bad = describe(q, fmt::format("pressure is {}", p_[q]));
     const double speed = std::sqrt(u_[0][q] * u_[0][q] + u_[1][q] * u_[1][q] + u_[2][q] * u_[2][q]);
@@ -463,10 +472,11 @@ void FlowSolver::check_fields(const char* where) const {
   if (global_top > settings_.velocity_limit) {
     const long at = lay.min(top == global_top ? lay.rank() : none);
     std::string msg;
-    if (at == lay.rank())
+    if (at == lay.rank()) {
       msg = describe(worst, fmt::format("the speed {:.6g} m/s exceeds flow.velocity_limit = "
                                         "{:.6g} m/s",
                                         top, settings_.velocity_limit));
+    }
     lay.broadcast(msg, static_cast<int>(at));
     throw NumericalError(msg);
   }
@@ -475,10 +485,12 @@ void FlowSolver::check_fields(const char* where) const {
 double FlowSolver::max_index_speed() {
   update_contravariant();
   double top = 0.0;
-  for (std::size_t q = 0; q < geo_.layout().size(); ++q)
-    if (geo_.layout().owned(q))  // not the halo's outer planes, whose metrics are one-sided
+  for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
+    if (geo_.layout().owned(q)) {  // not the halo's outer planes, whose metrics are one-sided
       top = std::max(top,
                      std::abs(contra_[0][q]) + std::abs(contra_[1][q]) + std::abs(contra_[2][q]));
+    }
+  }
   return geo_.layout().max(top);
 }
 

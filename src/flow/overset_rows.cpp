@@ -49,10 +49,11 @@ std::vector<overset::BlockView> overset_views(const grid::Grid& grid,
   // channel's, a tank's) and cut no holes. A body's grids always end in an overset boundary,
   // though not each of them (a body of several blocks: the wall block inside, joined by an
   // interface to the block that ends in the overset boundary).
-  for (auto& v : views)
+  for (auto& v : views) {
     v.cuts_holes = std::any_of(views.begin(), views.end(), [&](const overset::BlockView& o) {
       return o.group == v.group && !o.outer.empty();
     });
+  }
   return views;
 }
 
@@ -109,12 +110,13 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     std::vector<double> weights;
     for (std::size_t k = 0; k < 8; ++k) {
       const long d = stored(r.donor_block, r.donor_points[k], nullptr);
-      if (d < 0)
+      if (d < 0) {
         throw Error(fmt::format(
             "overset: receptor ({}, {}, {}) of block '{}' has its donor in block '{}', which "
             "another process holds (overset grids run on one process)",
             r.ijk[0], r.ijk[1], r.ijk[2], grid.blocks[static_cast<std::size_t>(r.block)].name(),
             grid.blocks[static_cast<std::size_t>(r.donor_block)].name()));
+      }
       if (r.weights[k] == 0.0) continue;
       const auto ud = static_cast<std::size_t>(d);
       const auto at = std::find(donors.begin(), donors.end(), ud);

@@ -141,11 +141,12 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
       g.nj = w.nodes.nv;
       g.rank = priority.empty() ? 0 : priority[static_cast<std::size_t>(w.grid_block)];
       g.points = w.nodes.x;
-      if (w.sign < 0)  // area vectors into the fluid: reverse each row
+      if (w.sign < 0) {  // area vectors into the fluid: reverse each row
         for (int b = 0; b < g.nj; ++b) {
           const auto row = g.points.begin() + static_cast<std::ptrdiff_t>(b) * g.ni;
           std::reverse(row, row + g.ni);
         }
+      }
       surfaces.push_back(std::move(g));
     }
     const auto faces = overset::overlap_weights(surfaces);
@@ -156,7 +157,8 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
         const auto a = static_cast<int>(f % static_cast<std::size_t>(ni - 1));
         const auto b = static_cast<int>(f / static_cast<std::size_t>(ni - 1));
         const int u = walls[m].sign < 0 ? ni - 2 - a : a;
-        weights[m][static_cast<std::size_t>(u + (ni - 1) * b)] = faces[m][f];
+        weights[m][static_cast<std::size_t>(u) +
+                   static_cast<std::size_t>(ni - 1) * static_cast<std::size_t>(b)] = faces[m][f];
       }
     }
   }

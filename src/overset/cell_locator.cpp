@@ -29,7 +29,7 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
     if (nc[d] < 2) continue;
     bool coincide = true;
     const std::size_t ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
-    for (int b = 0; b < block_.dims[tb] && coincide; ++b)
+    for (int b = 0; b < block_.dims[tb] && coincide; ++b) {
       for (int a = 0; a < block_.dims[ta] && coincide; ++a) {
         std::array<int, 3> lo{}, hi{};
         lo[d] = 0;
@@ -40,6 +40,7 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
                     block_.point(block_.index(hi[0], hi[1], hi[2])))
                        .norm() <= same;
       }
+    }
     seam_[d] = coincide;
   }
   std::array<int, 3> s{};
@@ -48,15 +49,17 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
   // circumradius of its centre, and that centre lies within |centre(c) - centre(seed(c))| of
   // the seed that represents c.
   std::vector<Eigen::Vector3d> centres;
-  for (int k = 0; k < nc[2]; k += s[2])
-    for (int j = 0; j < nc[1]; j += s[1])
+  for (int k = 0; k < nc[2]; k += s[2]) {
+    for (int j = 0; j < nc[1]; j += s[1]) {
       for (int i = 0; i < nc[0]; i += s[0]) {
         const std::size_t c = block_.cell_index(i, j, k);
         seed_cells_.push_back(static_cast<std::int64_t>(c));
         centres.push_back(centre(block_.cell_points(c)));
       }
-  for (int k = 0; k < nc[2]; ++k)
-    for (int j = 0; j < nc[1]; ++j)
+    }
+  }
+  for (int k = 0; k < nc[2]; ++k) {
+    for (int j = 0; j < nc[1]; ++j) {
       for (int i = 0; i < nc[0]; ++i) {
         const auto x = block_.cell_points(block_.cell_index(i, j, k));
         const Eigen::Vector3d c = centre(x);
@@ -66,6 +69,8 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
             centre(block_.cell_points(block_.cell_index(i - i % s[0], j - j % s[1], k - k % s[2])));
         reject_radius_ = std::max(reject_radius_, r + (c - cs).norm());
       }
+    }
+  }
   seeds_ = std::make_unique<PointTree>(std::move(centres));
 }
 
