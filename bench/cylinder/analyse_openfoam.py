@@ -10,8 +10,8 @@ import json
 import sys
 
 
-def main():
-    path, t0 = sys.argv[1], float(sys.argv[2])
+def read_coefficients(path):
+    """(t, Cd, Cl) of an OpenFOAM forceCoeffs coefficient.dat."""
     names, rows = None, []
     with open(path) as f:
         for line in f:
@@ -25,10 +25,15 @@ def main():
     if names is None:
         raise SystemExit("%s: no '# Time ...' header line naming the columns" % path)
     it, idd, il = names.index("Time"), names.index("Cd"), names.index("Cl")
-    rows = [r for r in rows if r[it] >= t0]
-    t = [r[it] for r in rows]
-    cd = [r[idd] for r in rows]
-    cl = [r[il] for r in rows]
+    return [r[it] for r in rows], [r[idd] for r in rows], [r[il] for r in rows]
+
+
+def shedding(t, cd, cl, t0, where="history"):
+    """St, time-weighted mean Cd and lift amplitude over the whole lift cycles after t0."""
+    keep = [n for n in range(len(t)) if t[n] >= t0]
+    t = [t[n] for n in keep]
+    cd = [cd[n] for n in keep]
+    cl = [cl[n] for n in keep]
     mean = sum(cl) / len(cl)
     up, at = [], []
     for n in range(1, len(cl)):
@@ -37,7 +42,7 @@ def main():
             up.append(t[n - 1] + (t[n] - t[n - 1]) * (-a) / (b - a))
             at.append(n)
     if len(up) < 3:
-        raise SystemExit("%s: fewer than three upward lift crossings after t = %g" % (path, t0))
+        raise SystemExit("%s: fewer than three upward lift crossings after t = %g" % (where, t0))
     cycles = len(up) - 1
     period = (up[-1] - up[0]) / cycles
     drag, span = 0.0, 0.0
@@ -47,8 +52,14 @@ def main():
         drag += 0.5 * h * (cd[n] + cd[n + 1])
         span += h
         lo, hi = min(lo, cl[n]), max(hi, cl[n])
-    json.dump({"strouhal": 1.0 / period, "mean_cd": drag / span, "lift_amplitude": 0.5 * (hi - lo),
-               "cycles": cycles}, sys.stdout)
+    return {"strouhal": 1.0 / period, "mean_cd": drag / span, "lift_amplitude": 0.5 * (hi - lo),
+            "cycles": cycles}
+
+
+def main():
+    path, t0 = sys.argv[1], float(sys.argv[2])
+    t, cd, cl = read_coefficients(path)
+    json.dump(shedding(t, cd, cl, t0, path), sys.stdout)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,8 @@ def growth_ratio(n, first, length):
     return 0.5 * (lo + hi)
 
 
-def block_mesh(a):
+def block_mesh(a, outer_patch="farfield", outer_type="patch"):
+    """The 4-block O-grid; its outer face is the patch `outer_patch` of type `outer_type`."""
     r0, r1, span = 0.5, a.outer, 0.1
     n_r = a.cells_radial
     ratio = growth_ratio(n_r, a.first, r1 - r0)
@@ -71,8 +72,8 @@ def block_mesh(a):
                        for b in range(4))
     out.append("    cylinder\n    {\n        type wall;\n        faces\n        (\n%s        );\n    }\n"
                % faces("inner"))
-    out.append("    farfield\n    {\n        type patch;\n        faces\n        (\n%s        );\n    }\n"
-               % faces("outer"))
+    out.append("    %s\n    {\n        type %s;\n        faces\n        (\n%s        );\n    }\n"
+               % (outer_patch, outer_type, faces("outer")))
     planes = ""
     for b in range(4):
         planes += "            (%d %d %d %d)\n" % (v("inner", b, 0), v("inner", b + 1, 0),
