@@ -45,7 +45,9 @@ def count(path, prefix):
 
 def main():
     out, args = sys.argv[1], sys.argv[2:]
-    result = {"case": "cylinder Re 100 on overset grids, dt 0.05, one process each",
+    result = {"case": "cylinder Re 100 on overset grids, dt 0.05, one process each; OpenFOAM's "
+                      "absolute residual controls are never met, so it takes its 6 outer "
+                      "iterations every step, carena stops at 1e-3 relative",
               "machine": {"logical_cpus": os.cpu_count(), "kernel": platform.release()},
               "openfoam_setup": "overPimpleDyMFoam v1912, dynamicOversetFvMesh, inverseDistance, "
                                 "backward, linearUpwind, PIMPLE 6 outer x 2 correctors, "
@@ -81,13 +83,16 @@ def main():
             text = f.read()
         at = text.rfind("Overset analysis")
         if at >= 0:
-            openfoam["overset_analysis_last_step"] = " ".join(text[at:at + 400].split()[:20])
+            openfoam["overset_analysis_last_step"] = " ".join(text[at:at + 400].split()[:24])
         figures = {k: carena["figures"][k] / openfoam["figures"][k] - 1.0
                    for k in carena["figures"] if k != "cycles"}
         result["cases"].setdefault(kind, {}).update({
             "carena": carena, "openfoam": openfoam,
             "carena_over_openfoam_minus_one": figures,
-            "openfoam_wall_over_carena_wall": of_wall / carena_wall})
+            "openfoam_wall_over_carena_wall": of_wall / carena_wall,
+            "per_outer_iteration_openfoam_over_carena":
+                (of_wall / max(1, openfoam["outer_iterations"])) /
+                (carena_wall / max(1.0, carena["steps"] * carena["mean_outer_iterations"]))})
     json.dump(result, open(os.path.join(out, "overset-cylinder.json"), "w"), indent=1)
     print(json.dumps(result, indent=1))
     try:
@@ -111,7 +116,12 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "overset-cylinder.png"), dpi=110)
+    png = os.path.join(out, "overset-cylinder.png")
+    if os.path.exists(png):  # an earlier plot is kept under its date, as the JSON
+        import datetime
+        stamp = datetime.datetime.fromtimestamp(os.path.getmtime(png)).strftime("%Y%m%dT%H%M%S")
+        os.replace(png, os.path.join(out, "overset-cylinder.%s.png" % stamp))
+    fig.savefig(png, dpi=110)
 
 
 if __name__ == "__main__":

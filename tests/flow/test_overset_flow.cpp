@@ -307,13 +307,16 @@ TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
 }
 
 TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
-  // The cylinder (r = 0.5, span 0.1) covered twice: the O-grid of 49 points around (priority
-  // 2) and a second one of 37 (priority 1) of the same body (one group), in the background.
-  // With p = x the pressure force is F_x = -int x n_x dA = -pi r^2 span (minus the volume) and
-  // the wetted area 2 pi r span. Summed plainly both would come out twice; with the overlap
-  // weights the better wall counts and the other only where it is not covered, so the figures
-  // are those of one facetted surface: within 0.5 %, four times the facet error of the
-  // 37-point polygon ((pi / 36)^2 / 6 = 0.13 %), far from the factor 2.
+  // The cylinder (r = 0.5, span 0.1) covered twice, in the background: the O-grid of 49 points
+  // around (listed first, priority 1) and a second one of 37 (priority 2: the better one,
+  // listed last, so the ranking follows the priority, not the order), one group. Both walls'
+  // cells point into the fluid only after their rows are reversed (clockwise i). With the
+  // weights the better wall counts in full and the other only where its facets stick out of
+  // the better one's: the area and, with p = x, the pressure force are those of the 36-sided
+  // prism, exact for a linear p on flat facets, F_x = -(36 / 2) r^2 sin(2 pi / 36) span (minus
+  // its volume) and area 36 (2 r sin(pi / 36)) span. What the covered wall adds to the area is
+  // the facets' mismatch, below 0.2 % (the sagitta of the coarser facets); its points are holes
+  // (p = 0), so it adds nothing to the force. Summed plainly the area would be twice as large.
   grid::Grid g = cylinder_in_background();
   g.blocks.push_back(
       overset::testing::ogrid_block("second", 0, 0, 0.5, 1.3, 37, 13, 0, 0.1, 2, 1.1));
@@ -335,25 +338,28 @@ TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
   far.kind = grid::BoundaryKind::FarField;
   FlowSettings s;
   s.nu = 0.01;
-  s.overset.priority = {0, 2, 1};
+  s.overset.priority = {0, 1, 2};
   s.overset.group = {0, 1, 1};
   FlowSolver solver(g, {wall, wall2, far}, s);
   solver.set_initial(
       {}, [](const Eigen::Vector3d& x, double) { return x.x(); }, 0.0);
   constexpr double kPi = std::numbers::pi;
-  const double r = 0.5, span = 0.1;
+  const double r = 0.5, span = 0.1, n = 36.0;
+  const double area = n * 2.0 * r * std::sin(kPi / n) * span;
+  const double fx = -0.5 * n * r * r * std::sin(2.0 * kPi / n) * span;
   WallLoadsSpec spec;  // every wall
   const forces::Loads both = wall_loads(solver, g, spec);
-  EXPECT_NEAR(both.area, 2.0 * kPi * r * span, 5e-3 * 2.0 * kPi * r * span);
-  EXPECT_NEAR(both.pressure_force.x(), -kPi * r * r * span, 5e-3 * kPi * r * r * span);
-  EXPECT_NEAR(both.pressure_force.y(), 0.0, 1e-3 * kPi * r * r * span);
-  // the covered wall alone: next to nothing of it is left (the facets' mismatch)
   spec.patches = {"second wall"};
-  const forces::Loads covered = wall_loads(solver, g, spec);
-  EXPECT_LT(covered.area, 5e-3 * both.area);
-  spec.patches = {"wall"};
   const forces::Loads better = wall_loads(solver, g, spec);
-  EXPECT_NEAR(better.area + covered.area, both.area, 1e-12);
+  spec.patches = {"wall"};
+  const forces::Loads covered = wall_loads(solver, g, spec);
+  EXPECT_NEAR(better.area, area, 1e-12);
+  EXPECT_NEAR(better.pressure_force.x(), fx, 1e-12);
+  EXPECT_NEAR(both.pressure_force.x(), fx, 1e-12);
+  EXPECT_NEAR(both.pressure_force.y(), 0.0, 1e-12);
+  EXPECT_GT(covered.area, 0.0);  // the 48-gon's facets outside the 36-gon's
+  EXPECT_LT(covered.area, 2e-3 * area);
+  EXPECT_NEAR(both.area, better.area + covered.area, 1e-12);
 }
 
 TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
