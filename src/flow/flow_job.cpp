@@ -191,12 +191,12 @@ class FlowJob : public Job {
       forces_csv = std::make_unique<io::CsvWriter>(ctx.output / "forces.csv", cols, ctx.resume);
     }
     Progress progress(t_start, spec_.t_end);
-    std::array<std::vector<double>, 3> before;
+    StepStart before;
     double change = 0.0, max_cfl = 0.0, dt_min = 1e300, dt_max = 0.0, last_dt = 0.0;
     long step = 0;
     int outer_total = 0;
     for (step = 1; solver_->time() < spec_.t_end * (1.0 - 1e-12); ++step) {
-      for (std::size_t c = 0; c < 3; ++c) before[c] = solver_->velocity()[c];
+      before.take(*solver_);
       const StepReport r = solver_->step(spec_.t_end - solver_->time());
       max_cfl = std::max(max_cfl, r.cfl);
       dt_max = std::max(dt_max, r.dt);
@@ -204,13 +204,7 @@ class FlowJob : public Job {
       if (solver_->time() < spec_.t_end * (1.0 - 1e-12)) dt_min = std::min(dt_min, r.dt);
       outer_total += r.outer;
       fringe_.add(r);
-      change = 0.0;
-      for (std::size_t c = 0; c < 3; ++c) {
-        for (std::size_t q = 0; q < before[c].size(); ++q) {
-          change = std::max(change, std::abs(solver_->velocity()[c][q] - before[c][q]));
-        }
-      }
-      change = solver_->layout().max(change);  // every rank takes the same decisions
+      change = before.change(*solver_);  // holes and points a body uncovered left out
       if (history) {
         history->row({static_cast<double>(r.step), r.time, static_cast<double>(r.outer),
                       r.momentum_residual, r.continuity_residual,

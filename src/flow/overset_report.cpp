@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/case.hpp"
 #include "core/log.hpp"
@@ -64,6 +65,25 @@ std::string overset_state_text(const FlowSettings& f, const grid::Grid& grid) {
     for (int c = 0; c < 3; ++c)
       for (const double x : b.coord(c)) sum += x * (1.0 + 0.1 * c);
   return text + fmt::format(" x{:.12e}", sum);
+}
+
+void StepStart::take(const FlowSolver& solver) {
+  for (std::size_t c = 0; c < 3; ++c) u[c] = solver.velocity()[c];
+  hole.clear();
+  if (!solver.overset().any()) return;
+  hole.resize(solver.layout().size());
+  for (std::size_t q = 0; q < hole.size(); ++q)
+    hole[q] = solver.overset().role(q) == OversetRole::Hole ? 1 : 0;
+}
+
+double StepStart::change(const FlowSolver& solver) const {
+  double change = 0.0;
+  for (std::size_t q = 0; q < u[0].size(); ++q) {
+    if (!hole.empty() && (hole[q] != 0 || solver.overset().role(q) == OversetRole::Hole)) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      change = std::max(change, std::abs(solver.velocity()[c][q] - u[c][q]));
+  }
+  return solver.layout().max(change);  // every rank takes the same decisions
 }
 
 void FringeHistory::add(const StepReport& r) {

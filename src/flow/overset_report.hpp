@@ -3,7 +3,9 @@
 // orphans.csv, counts in summary.json) and the inner fringes' mass imbalance over the run.
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "core/job.hpp"
 #include "core/summary.hpp"
@@ -29,13 +31,22 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 /// blocks' ranks and groups, the moving blocks and the blocks' positions as built.
 std::string overset_state_text(const FlowSettings& settings, const grid::Grid& grid);
 
+/// The velocity at the start of a step, to measure its change over the step.
+struct StepStart {
+  std::array<std::vector<double>, 3> u;
+  std::vector<char> hole;  ///< overset: the points that were holes (empty otherwise)
+  void take(const FlowSolver& solver);
+  /// max |u - u_start| over the points that are not holes now and were not at the start
+  /// (a point a moving body uncovered jumps from rest to the flow), over all ranks.
+  double change(const FlowSolver& solver) const;
+};
+
 /// The fringe mass imbalance of every step (StepReport::fringe_imbalance).
 class FringeHistory {
  public:
   void add(const StepReport& r);
-  /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json, and the points a
-  /// moving body uncovered.
-  /// The fringe figures, the points uncovered and the steps assembled lagged or directly.
+  /// fringe_imbalance_max, _mean and _uncorrected_max into summary.json, the points a moving
+  /// body uncovered and the steps assembled lagged or directly.
   void report(Summary& summary, const FlowSolver& solver) const;
 
  private:
