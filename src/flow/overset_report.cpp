@@ -42,6 +42,12 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
   if (!con.orphans.empty())
     log().warn("{} orphan point(s) take the mean of their active neighbours; see {}",
                con.orphans.size(), (ctx.output / "overset" / "orphans.csv").string());
+  if (solver.settings().overset.conservative) {
+    log().warn(
+        "[flow.overset] conservative = true is experimental: on the manufactured solution its "
+        "error grows from n = 21 on and is of order one at n = 33 (docs/overset.md); the "
+        "default implicit coupling is the validated one");
+  }
   if (write_csv) con.write_csv(ctx.output / "overset");
   ctx.summary.set("overset_receptors", static_cast<double>(rows.receptors()), "-",
                   "fringe points interpolated from donor cells");
