@@ -17,24 +17,34 @@
 namespace carena::flow {
 namespace {
 
+/// A one-cell-thick O-grid around the origin (k faces and the seam periodic), from r0 to r1,
+/// its inner face `inner` (named `inner_name`), its outer face overset.
+grid::Block thin_ogrid(const std::string& name, double r0, double r1, int ni, int nj, double ratio,
+                       grid::BoundaryKind inner, const std::string& inner_name) {
+  grid::Block b = overset::testing::ogrid_block(name, 0, 0, r0, r1, ni, nj, 0, 0.1, 2, ratio);
+  b.patches().clear();
+  b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+  b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
+  b.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
+  b.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
+  b.set_face(grid::Face::JMin, inner, inner_name);
+  b.set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+  return b;
+}
+
 /// A cylinder O-grid (r 0.5 to 1.5) in a Cartesian background, both one cell thick (their k
 /// faces periodic, as the flow job makes them).
 grid::Grid cylinder_in_background() {
   grid::Grid g;
   g.blocks.push_back(overset::testing::box_block("background", -4, 4, 41, -4, 4, 41, 0, 0.1, 2));
-  g.blocks.push_back(
-      overset::testing::ogrid_block("cylinder", 0, 0, 0.5, 1.5, 49, 17, 0, 0.1, 2, 1.1));
-  for (auto& b : g.blocks) {
-    b.patches().clear();
-    b.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
-    b.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
-  }
+  grid::Block& bg = g.blocks.back();
+  bg.patches().clear();
+  bg.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
+  bg.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
   for (auto f : {grid::Face::IMin, grid::Face::IMax, grid::Face::JMin, grid::Face::JMax})
-    g.blocks[0].set_face(f, grid::BoundaryKind::FarField, "farfield");
-  g.blocks[1].set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
-  g.blocks[1].set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
-  g.blocks[1].set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "wall");
-  g.blocks[1].set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+    bg.set_face(f, grid::BoundaryKind::FarField, "farfield");
+  g.blocks.push_back(
+      thin_ogrid("cylinder", 0.5, 1.5, 49, 17, 1.1, grid::BoundaryKind::Wall, "wall"));
   return g;
 }
 
@@ -291,15 +301,8 @@ TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
   // the lagged assembler as in the direct one (a fresh lagged assembler caches it at t = 2 dt
   // and differs in the last bits).
   grid::Grid g = cylinder_in_background();
-  g.blocks.push_back(overset::testing::ogrid_block("collar", 0, 0, 1.2, 2.2, 61, 11, 0, 0.1, 2));
-  grid::Block& collar = g.blocks.back();
-  collar.patches().clear();
-  collar.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
-  collar.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
-  collar.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
-  collar.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
-  collar.set_face(grid::Face::JMin, grid::BoundaryKind::Overset, "overset");
-  collar.set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+  g.blocks.push_back(
+      thin_ogrid("collar", 1.2, 2.2, 61, 11, 1.0, grid::BoundaryKind::Overset, "overset"));
   s.overset.priority = {0, 2, 1};
   s.overset.group = {0, 1, 1};
   s.moving_blocks = {1, 2};
@@ -319,15 +322,7 @@ TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
   // (p = 0), so it adds nothing to the force. Summed plainly the area would be twice as large.
   grid::Grid g = cylinder_in_background();
   g.blocks.push_back(
-      overset::testing::ogrid_block("second", 0, 0, 0.5, 1.3, 37, 13, 0, 0.1, 2, 1.1));
-  grid::Block& second = g.blocks.back();
-  second.patches().clear();
-  second.set_face(grid::Face::KMin, grid::BoundaryKind::Periodic, "thin");
-  second.set_face(grid::Face::KMax, grid::BoundaryKind::Periodic, "thin");
-  second.set_face(grid::Face::IMin, grid::BoundaryKind::Periodic, "seam");
-  second.set_face(grid::Face::IMax, grid::BoundaryKind::Periodic, "seam");
-  second.set_face(grid::Face::JMin, grid::BoundaryKind::Wall, "second wall");
-  second.set_face(grid::Face::JMax, grid::BoundaryKind::Overset, "overset");
+      thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
   BoundaryCondition wall;
   wall.patch = "wall";
   wall.kind = grid::BoundaryKind::Wall;
