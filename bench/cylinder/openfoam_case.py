@@ -92,25 +92,11 @@ def write(path, text):
         f.write(text)
 
 
-def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("case")
-    p.add_argument("--cells-around", type=int, default=128)
-    p.add_argument("--cells-radial", type=int, default=96)
-    p.add_argument("--first", type=float, default=0.01)
-    p.add_argument("--outer", type=float, default=30.0)
-    p.add_argument("--dt", type=float, default=0.05)
-    p.add_argument("--end", type=float, default=150.0)
-    p.add_argument("--outer-correctors", type=int, default=6)
-    p.add_argument("--np", type=int, default=1)
-    p.add_argument("--correctors", type=int, default=2, help="pressure correctors per outer")
-    p.add_argument("--relax-u", type=float, default=1.0)
-    p.add_argument("--relax-p", type=float, default=1.0)
-    a = p.parse_args()
-    c = a.case
-    write(c + "/system/blockMeshDict", block_mesh(a))
-    write(c + "/system/controlDict", header("dictionary", "controlDict") + """\
-application pimpleFoam;
+def control_dict(application, end, dt, libs=""):
+    """controlDict: the run to `end` by `dt` (binary, only the last time kept) and forceCoeffs on
+    the cylinder every 2 steps (U = D = 1, the one-cell span 0.1 as the reference area)."""
+    return header("dictionary", "controlDict") + libs + """\
+application %s;
 startFrom startTime;
 startTime 0;
 stopAt endTime;
@@ -145,8 +131,12 @@ functions
         Aref 0.1;
     }
 }
-""" % (a.end, a.dt, a.end))
-    write(c + "/system/fvSchemes", header("dictionary", "fvSchemes") + """\
+""" % (application, end, dt, end)
+
+
+def fv_schemes(extra=""):
+    """fvSchemes: backward (BDF2), linearUpwind convection, linear gradients and Laplacians."""
+    return header("dictionary", "fvSchemes") + """\
 ddtSchemes { default backward; }
 gradSchemes { default Gauss linear; }
 divSchemes
@@ -158,7 +148,28 @@ divSchemes
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
-""")
+""" + extra
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("case")
+    p.add_argument("--cells-around", type=int, default=128)
+    p.add_argument("--cells-radial", type=int, default=96)
+    p.add_argument("--first", type=float, default=0.01)
+    p.add_argument("--outer", type=float, default=30.0)
+    p.add_argument("--dt", type=float, default=0.05)
+    p.add_argument("--end", type=float, default=150.0)
+    p.add_argument("--outer-correctors", type=int, default=6)
+    p.add_argument("--np", type=int, default=1)
+    p.add_argument("--correctors", type=int, default=2, help="pressure correctors per outer")
+    p.add_argument("--relax-u", type=float, default=1.0)
+    p.add_argument("--relax-p", type=float, default=1.0)
+    a = p.parse_args()
+    c = a.case
+    write(c + "/system/blockMeshDict", block_mesh(a))
+    write(c + "/system/controlDict", control_dict("pimpleFoam", a.end, a.dt))
+    write(c + "/system/fvSchemes", fv_schemes())
     write(c + "/system/fvSolution", header("dictionary", "fvSolution") + """\
 solvers
 {

@@ -26,7 +26,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cylinder"))
-from openfoam_case import block_mesh, growth_ratio, header, write  # noqa: E402
+from openfoam_case import block_mesh, control_dict, fv_schemes, growth_ratio, header, write  # noqa: E402,E501
 
 SPAN = 0.1
 
@@ -89,44 +89,8 @@ def main():
     write(body + "/system/blockMeshDict", block_mesh(OGrid, "oversetPatch", "overset"))
     stream = (1.0, 0.0, 0.0) if a.kind == "fixed" else (0.0, 0.0, 0.0)
     body_velocity = (0.0, 0.0, 0.0) if a.kind == "fixed" else (-1.0, 0.0, 0.0)
-    control = header("dictionary", "controlDict") + """\
-libs ("liboverset.so" "libfvMotionSolvers.so");
-application overPimpleDyMFoam;
-startFrom startTime;
-startTime 0;
-stopAt endTime;
-endTime %g;
-deltaT %g;
-writeControl runTime;
-writeInterval %g;
-purgeWrite 1;
-writeFormat binary;
-writePrecision 10;
-timeFormat general;
-timePrecision 8;
-runTimeModifiable false;
-functions
-{
-    forceCoeffs
-    {
-        type forceCoeffs;
-        libs ("libforces.so");
-        writeControl timeStep;
-        writeInterval 2;
-        patches (cylinder);
-        rho rhoInf;
-        rhoInf 1;
-        log false;
-        CofR (0 0 0);
-        liftDir (0 1 0);
-        dragDir (1 0 0);
-        pitchAxis (0 0 1);
-        magUInf 1;
-        lRef 1;
-        Aref %g;
-    }
-}
-""" % (a.end, a.dt, a.end, SPAN)
+    control = control_dict("overPimpleDyMFoam", a.end, a.dt,
+                           libs='libs ("liboverset.so" "libfvMotionSolvers.so");\n')
     # blockMesh of the body mesh reads its own system/controlDict
     write(body + "/system/controlDict", control)
     write(c + "/system/controlDict", control)
@@ -163,21 +127,10 @@ multiSolidBodyMotionSolverCoeffs
     }
 }
 """ % body_velocity)
-    write(c + "/system/fvSchemes", header("dictionary", "fvSchemes") + """\
-ddtSchemes { default backward; }
-gradSchemes { default Gauss linear; }
-divSchemes
-{
-    default none;
-    div(phi,U) Gauss linearUpwind grad(U);
-    div((nuEff*dev2(T(grad(U))))) Gauss linear;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
+    write(c + "/system/fvSchemes", fv_schemes("""\
 oversetInterpolation { method inverseDistance; }
 fluxRequired { default no; pcorr; p; }
-""")
+"""))
     write(c + "/system/fvSolution", header("dictionary", "fvSolution") + """\
 solvers
 {
