@@ -48,6 +48,29 @@ grid::Grid cylinder_in_background() {
   return g;
 }
 
+/// The cylinder's wall and the background's far field (cylinder_in_background's patches).
+std::vector<BoundaryCondition> cylinder_conditions() {
+  BoundaryCondition wall;
+  wall.patch = "wall";
+  wall.kind = grid::BoundaryKind::Wall;
+  BoundaryCondition far;
+  far.patch = "farfield";
+  far.kind = grid::BoundaryKind::FarField;
+  return {wall, far};
+}
+
+/// The O-grid of cylinder_in_background towed at 1 m/s in -x through fluid at rest (Re 100).
+FlowSettings towed_settings(int max_outer) {
+  FlowSettings s;
+  s.nu = 0.01;
+  s.dt = 0.1;
+  s.max_outer = max_outer;
+  s.overset.priority = {0, 1};
+  s.motion.velocity = {-1.0, 0.0, 0.0};
+  s.moving_blocks = {1};
+  return s;
+}
+
 TEST(OversetFlow, RowsOfAOneCellThickSystemInterpolateLinearFieldsExactly) {
   const grid::Grid g = cylinder_in_background();
   const Layout lay(g);
@@ -211,20 +234,7 @@ TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
   // the points it leaves behind become receptors (from the O-grid), then active, with values
   // from their donors; the start is impulsive.
   const grid::Grid g = cylinder_in_background();
-  BoundaryCondition wall;
-  wall.patch = "wall";
-  wall.kind = grid::BoundaryKind::Wall;
-  BoundaryCondition far;
-  far.patch = "farfield";
-  far.kind = grid::BoundaryKind::FarField;
-  FlowSettings s;
-  s.nu = 0.01;
-  s.dt = 0.1;
-  s.max_outer = 10;
-  s.overset.priority = {0, 1};
-  s.motion.velocity = {-1.0, 0.0, 0.0};
-  s.moving_blocks = {1};
-  FlowSolver solver(g, {wall, far}, s);
+  FlowSolver solver(g, cylinder_conditions(), towed_settings(10));
   solver.set_initial({}, {}, 0.0);
   const std::size_t holes = solver.overset().holes();
   for (int k = 0; k < 8; ++k) solver.step();
@@ -246,16 +256,10 @@ TEST(OversetFlow, CylinderGridMovingThroughTheBackgroundUncoversPoints) {
 }
 
 void expect_lagged_equals_direct(const grid::Grid& g, const FlowSettings& s) {
-  BoundaryCondition wall;
-  wall.patch = "wall";
-  wall.kind = grid::BoundaryKind::Wall;
-  BoundaryCondition far;
-  far.patch = "farfield";
-  far.kind = grid::BoundaryKind::FarField;
   const auto run = [&](bool lagged) {
     FlowSettings t = s;
     t.overset.lagged = lagged;
-    auto solver = std::make_unique<FlowSolver>(g, std::vector{wall, far}, t);
+    auto solver = std::make_unique<FlowSolver>(g, cylinder_conditions(), t);
     solver->set_initial({}, {}, 0.0);
     for (int k = 0; k < 5; ++k) solver->step();
     solver->step(0.05);  // what is left of the run: a shorter step
@@ -287,13 +291,7 @@ TEST(OversetFlow, LaggedAssemblyGivesTheDirectResultBitForBit) {
   // That needs the donor cell of a point on a shared cell face, the O-grid's seam included, to
   // be chosen by the point, not by the warm start (CellLocator::settle). A step of another dt
   // (here the last, shorter) is not foreseen and assembles directly.
-  FlowSettings s;
-  s.nu = 0.01;
-  s.dt = 0.1;
-  s.max_outer = 4;
-  s.overset.priority = {0, 1};
-  s.motion.velocity = {-1.0, 0.0, 0.0};
-  s.moving_blocks = {1};
+  FlowSettings s = towed_settings(4);
   expect_lagged_equals_direct(cylinder_in_background(), s);
   // A body of two blocks moving as one group: the O-grid and an overlapping collar around it
   // (r 1.2 to 2.2, one cell thick too), each interpolating from the other, the collar from the
@@ -323,19 +321,14 @@ TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
   grid::Grid g = cylinder_in_background();
   g.blocks.push_back(
       thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
-  BoundaryCondition wall;
-  wall.patch = "wall";
-  wall.kind = grid::BoundaryKind::Wall;
-  BoundaryCondition wall2 = wall;
-  wall2.patch = "second wall";
-  BoundaryCondition far;
-  far.patch = "farfield";
-  far.kind = grid::BoundaryKind::FarField;
+  std::vector<BoundaryCondition> conditions = cylinder_conditions();
+  conditions.push_back(conditions[0]);
+  conditions.back().patch = "second wall";
   FlowSettings s;
   s.nu = 0.01;
   s.overset.priority = {0, 1, 2};
   s.overset.group = {0, 1, 1};
-  FlowSolver solver(g, {wall, wall2, far}, s);
+  FlowSolver solver(g, conditions, s);
   solver.set_initial(
       {}, [](const Eigen::Vector3d& x, double) { return x.x(); }, 0.0);
   constexpr double kPi = std::numbers::pi;
