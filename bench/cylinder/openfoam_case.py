@@ -151,6 +151,19 @@ snGradSchemes { default corrected; }
 """ + extra
 
 
+def write_laminar_run(case, processes):
+    """decomposeParDict (simple, along x), Newtonian nu = 0.01 (Re 100 with U = D = 1), laminar."""
+    write(case + "/system/decomposeParDict", header("dictionary", "decomposeParDict") + """\
+numberOfSubdomains %d;
+method simple;
+coeffs { n (%d 1 1); }
+""" % (processes, processes))
+    write(case + "/constant/transportProperties", header("dictionary", "transportProperties") +
+          "transportModel Newtonian;\nnu 0.01;\n")
+    write(case + "/constant/turbulenceProperties", header("dictionary", "turbulenceProperties") +
+          "simulationType laminar;\n")
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("case")
@@ -193,15 +206,7 @@ PIMPLE
 }
 relaxationFactors { fields { p %g; pFinal 1; } equations { U %g; UFinal 1; } }
 """ % (a.outer_correctors, a.correctors, a.relax_p, a.relax_u))
-    write(c + "/system/decomposeParDict", header("dictionary", "decomposeParDict") + """\
-numberOfSubdomains %d;
-method simple;
-coeffs { n (%d 1 1); }
-""" % (a.np, a.np))
-    write(c + "/constant/transportProperties", header("dictionary", "transportProperties") +
-          "transportModel Newtonian;\nnu 0.01;\n")
-    write(c + "/constant/turbulenceProperties", header("dictionary", "turbulenceProperties") +
-          "simulationType laminar;\n")
+    write_laminar_run(c, a.np)
     # The start of shedding: a transverse velocity in a box behind the cylinder (setFields)
     # breaks the symmetry, as carena's weak Lamb-Oseen vortex does.
     write(c + "/system/setFieldsDict", header("dictionary", "setFieldsDict") + """\

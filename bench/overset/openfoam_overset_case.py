@@ -26,7 +26,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cylinder"))
-from openfoam_case import block_mesh, control_dict, fv_schemes, growth_ratio, header, write  # noqa: E402,E501
+from openfoam_case import (block_mesh, control_dict, fv_schemes, growth_ratio,  # noqa: E402
+                           header, write, write_laminar_run)
 
 SPAN = 0.1
 
@@ -159,15 +160,7 @@ PIMPLE
 }
 relaxationFactors { fields { p %g; pFinal 1; } equations { U %g; UFinal 1; } }
 """ % (a.outer_correctors, a.correctors, corner, a.relax_p, a.relax_u))
-    write(c + "/system/decomposeParDict", header("dictionary", "decomposeParDict") + """\
-numberOfSubdomains %d;
-method simple;
-coeffs { n (%d 1 1); }
-""" % (a.np, a.np))
-    write(c + "/constant/transportProperties", header("dictionary", "transportProperties") +
-          "transportModel Newtonian;\nnu 0.01;\n")
-    write(c + "/constant/turbulenceProperties", header("dictionary", "turbulenceProperties") +
-          "simulationType laminar;\n")
+    write_laminar_run(c, a.np)
     su = "(%g %g %g)" % stream
     if a.kind == "fixed":
         u_far = "type freestreamVelocity; freestreamValue uniform %s; value uniform %s;" % (su, su)
