@@ -56,6 +56,7 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
         std::string("momentum_") + static_cast<char>('x' + static_cast<int>(c)),
         settings_.momentum);
     momentum_solvers_[c]->set_layout(geo_.layout());
+    momentum_solvers_[c]->set_extra_columns(&overset_.remote_unknowns());
   }
   p_.assign(n, 0.0);
   p_old_.assign(n, 0.0);
@@ -71,10 +72,6 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
                 "normal to a coordinate axis)");
   }
   if (has_overset_patches(grid)) {
-    if (geo_.layout().ranks() > 1) {
-      throw Error("flow: overset grids run on one process (blocks '" + block_name_ +
-                  "'); run without mpirun");
-    }
     // second-order upwind and the cross derivatives reach 2 points; the fourth-order scheme 3
     const int need = settings_.scheme == ConvectionScheme::FourthOrderUpwindBiased ? 3 : 2;
     if (settings_.overset.assembly.fringe_depth < need) {
@@ -98,11 +95,12 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
         throw Error(fmt::format("flow: moving block {} is not a block of the grid", b));
     }
     moving_.assign(n, 0);
-    bool all = true;
-    for (std::size_t q = 0; q < n; ++q) {
+    for (std::size_t q = 0; q < n; ++q)
       moving_[q] = moves(lay.grid_block(lay.ijk(q).block)) ? 1 : 0;
-      all = all && moving_[q] != 0;
-    }
+    // every block of the grid, not only this rank's
+    bool all = true;
+    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
+      all = all && moves(static_cast<int>(gb));
     if (!all) {
       if (!overset_.any()) {
         throw Error(
@@ -143,100 +141,6 @@ void FlowSolver::place_grid(double t) {
                                   : Eigen::Vector3d::Zero();
     for (std::size_t c = 0; c < 3; ++c) xdot_[c][q] = v[static_cast<int>(c)];
   }
-}
-
-void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
-  const GridMotion& m = settings_.motion;
-  for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
-    if (!moves(static_cast<int>(gb))) continue;
-    const grid::Block& from = built_.blocks[gb];
-    grid::Block& b = to.blocks[gb];
-    for (std::size_t p = 0; p < from.size(); ++p) {
-      const Eigen::Vector3d x =
-          m.position({from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]}, t);
-      for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
-    }
-  }
-}
-
-void FlowSolver::end_lagged_assembly() {
-  if (lagged_ && lagged_->pending()) (void)lagged_->wait();
-}
-
-void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time) {
-  if (moving_.empty()) return;
-  place_moving_blocks(t, placed_);
-  bool foreseen = false;
-  if (lagged_ && lagged_->pending()) {
-    // The positions are a function of time alone, so a connectivity assembled for this very
-    // time is the one a direct call would give.
-    auto timed = timers_.scope("overset assembly: of it, waiting for the lagged one");
-    overset::Connectivity c = lagged_->wait();
-    if (lagged_time_ == t) {
-      connectivity_ = std::move(c);
-      foreseen = true;
-    }
-  }
-  if (foreseen) {
-    ++lagged_hits_;
-  } else {
-    auto timed = timers_.scope("overset assembly: of it, direct assembly");
-    connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
-    ++direct_assemblies_;
-  }
-  if (lagged_ && next_time) {
-    if (ahead_.blocks.empty()) ahead_ = built_;
-    place_moving_blocks(*next_time, ahead_);
-    lagged_time_ = *next_time;
-    lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
-  }
-  OversetRows next(placed_, geo_.layout(), connectivity_);
-  const Layout& lay = geo_.layout();
-  std::vector<std::size_t> uncovered;
-  for (std::size_t q = 0; q < lay.size(); ++q) {
-    if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
-      uncovered.push_back(q);
-  }
-  overset_ = std::move(next);
-  if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
-    projection_->rebuild();
-    for (auto& s : momentum_solvers_) s->reset();
-    return;
-  }
-  std::vector<std::vector<double>*> fields{&p_, &p_old_};
-  for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
-  // Receptors (those a body uncovered among them) from their donors, at every time level kept;
-  // holes rest.
-  for (auto* f : fields) overset_.interpolate(*f, 0.0);
-  {
-    // A hole that became active at once (the body moved more than the fringe's depth in one
-    // step) takes the mean of its neighbours that were not holes.
-    std::vector<char> fresh(lay.size(), 0);
-    for (const auto q : uncovered) fresh[q] = 1;
-    for (const auto q : uncovered) {
-      if (overset_.role(q) != OversetRole::Active) continue;
-      const Ijk p = lay.ijk(q);
-      for (auto* f : fields) {
-        double sum = 0.0;
-        int count = 0;
-        for (int d = 0; d < 3; ++d) {
-          if (lay.flat(p.block, d)) continue;
-          for (int s = -1; s <= 1; s += 2) {
-            const long nb = lay.neighbour(p, d, s);
-            if (nb < 0 || fresh[static_cast<std::size_t>(nb)] != 0 ||
-                overset_.role(static_cast<std::size_t>(nb)) == OversetRole::Hole)
-              continue;
-            sum += (*f)[static_cast<std::size_t>(nb)];
-            ++count;
-          }
-        }
-        if (count > 0) (*f)[q] = sum / count;
-      }
-    }
-    uncovered_ += static_cast<long>(uncovered.size());
-  }
-  projection_->rebuild();
-  for (auto& s : momentum_solvers_) s->reset();
 }
 
 void FlowSolver::set_initial(const VectorFunction& velocity, const ScalarFunction& pressure,
@@ -372,20 +276,27 @@ void FlowSolver::solve_momentum() {
   double residual = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
   if (variable_viscosity_) add_transposed_stress();
+  // The vector the rows multiply: over several ranks the overset rows' remote donors follow the
+  // stored points (collective).
+  const auto columns = [this](const std::vector<double>& v) -> const std::vector<double>& {
+    if (geo_.layout().ranks() == 1 || !overset_.any()) return v;
+    overset_.extend(v, extended_);
+    return extended_;
+  };
   for (int c = 0; c < 3; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     ComponentState s{&u_old_[uc], &u_old2_[uc], &p_,
                      variable_viscosity_ ? &stress_source_[uc] : &total_source_[uc]};
     const bool same_matrix = c > 0 && !has_symmetry_;
     momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
-    rows_.multiply(u_[uc], ax);
+    rows_.multiply(columns(u_[uc]), ax);
     for (std::size_t q = 0; q < rhs.size(); ++q) {
       residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
       scale += rhs[q] * rhs[q];
     }
     if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
       // the reference: the residual of the last step's velocity
-      rows_.multiply(u_old_[uc], ax);
+      rows_.multiply(columns(u_old_[uc]), ax);
       for (std::size_t q = 0; q < rhs.size(); ++q) reference += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
     }
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];

@@ -230,6 +230,7 @@ class FlowSolver {
   std::vector<double> p_, nu_;
   bool variable_viscosity_ = false;  ///< set_eddy_viscosity() was called
   std::array<std::vector<double>, 3> stress_source_;
+  std::vector<double> extended_;  ///< a field and the overset rows' remote donors
   VectorFunction source_function_;
   double time_ = 0.0;
   double last_dt_ = 0.0;

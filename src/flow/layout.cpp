@@ -74,6 +74,7 @@ Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.co
   } else if (ranks_ > 1) {
     throw Error("layout: several ranks need a distribution of the blocks");
   }
+  rank_of_block_ = rank_of;
   const parallel::BlockHalos h(grid, kHalo);
   // This rank's boxes, in grid order; where each global storage point lives here (or -1).
   std::vector<long> local(h.size(), -1);

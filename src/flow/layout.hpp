@@ -61,6 +61,12 @@ class Layout {
   /// The blocks this rank holds (layout block b is grid block grid_block(b)).
   int blocks() const { return static_cast<int>(boxes_.size()); }
   int grid_block(int b) const { return box(b).grid_block; }
+  /// The layout block of grid block gb (-1: another rank holds it).
+  int layout_block(int gb) const {
+    for (int b = 0; b < blocks(); ++b)
+      if (box(b).grid_block == gb) return b;
+    return -1;
+  }
   const std::string& block_name(int b) const { return box(b).name; }
   /// Number of a block's own stored planes in each direction (halo planes not counted).
   int n(int b, int d) const { return box(b).n[static_cast<std::size_t>(d)]; }
@@ -162,6 +168,8 @@ class Layout {
   long first_unknown() const { return first_unknown_; }
   MPI_Comm comm() const { return comm_; }
   int rank() const { return rank_; }
+  /// The rank that holds grid block gb.
+  int rank_of_block(int gb) const { return rank_of_block_[static_cast<std::size_t>(gb)]; }
   int ranks() const { return ranks_; }
   /// Sums, maxima and minima over the ranks (the value itself on one process).
   double sum(double v) const;
@@ -213,6 +221,7 @@ class Layout {
     std::vector<std::size_t> send, recv;  ///< local points sent, local copies received
   };
   std::vector<Peer> peers_;
+  std::vector<int> rank_of_block_;
   std::size_t unknowns_ = 0, global_unknowns_ = 0;
   long first_unknown_ = 0;
   MPI_Comm comm_ = MPI_COMM_SELF;

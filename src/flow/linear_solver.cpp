@@ -88,7 +88,14 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     // layout). The entries go to PETSc as coordinates (COO): entries that meet in one place,
     // a copy's column and its owner's, are summed.
     const auto unknown = [&](std::size_t q) -> PetscInt {
-      return layout_ ? static_cast<PetscInt>(layout_->unknown(q)) : static_cast<PetscInt>(q);
+      if (!layout_) return static_cast<PetscInt>(q);
+      if (q < layout_->size()) return static_cast<PetscInt>(layout_->unknown(q));
+      const std::size_t k = q - layout_->size();
+      if (extra_ == nullptr || k >= extra_->size()) {
+        throw Error("linear solver '" + name_ + "': column " + std::to_string(q) +
+                    " lies past the stored points and stands for no other rank's point");
+      }
+      return static_cast<PetscInt>((*extra_)[k]);
     };
     if (layout_ && layout_->size() != m.rows()) {
       throw Error("linear solver '" + name_ + "': the matrix has " + std::to_string(m.rows()) +

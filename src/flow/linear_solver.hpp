@@ -45,6 +45,11 @@ class LinearSolver {
   /// are its owned points (a copy's column adds to its owner's). Without a layout (the default)
   /// every row is an unknown. Call before the first set_matrix().
   void set_layout(const Layout& layout) { layout_ = &layout; }
+  /// The global unknowns of the matrix columns past the layout's stored points (column
+  /// layout.size() + k is unknown (*unknowns)[k]): other ranks' points that overset
+  /// interpolation rows reference (OversetRows::remote_unknowns()). Read when a matrix pattern
+  /// is set up; the vector must outlive the solver's use of it.
+  void set_extra_columns(const std::vector<long>* unknowns) { extra_ = unknowns; }
   /// Sets the matrix (its pattern fixed at the first call, until reset()).
   void set_matrix(const SparseRows& a);
   /// Forgets the matrix and the Krylov solver, so that the next set_matrix() may bring a new
@@ -62,6 +67,7 @@ class LinearSolver {
   std::string name_;
   LinearSolverSettings settings_;
   const Layout* layout_ = nullptr;
+  const std::vector<long>* extra_ = nullptr;
   std::unique_ptr<Impl> impl_;
 };
 

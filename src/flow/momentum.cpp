@@ -18,7 +18,7 @@ void MomentumAssembler::assemble(const MomentumInputs& in, int c, const Componen
                                  SparseRows* matrix, std::vector<double>& rhs) const {
   const std::size_t n = geo_.layout().size();
   RowSink a{matrix};
-  if (matrix) matrix->reset(n);
+  if (matrix) matrix->reset(n, bcs_.overset() != nullptr ? bcs_.overset()->columns() : n);
   rhs.assign(n, 0.0);
   const Layout& lay = geo_.layout();
   for (std::size_t q = 0; q < n; ++q) {

@@ -5,8 +5,13 @@
 // the mean of its active neighbours) or a hole (phi frozen). The interpolation rows replace the
 // discretized equations in the momentum, pressure and scalar matrices, so the solves converge
 // across grids; interpolate() is the same relation applied explicitly (after the velocity
-// correction). One process: every donor must be stored on this rank.
+// correction). Over MPI ranks every rank assembles the whole grid's connectivity (the same on
+// all) and keeps the rows of its own points; a donor node that another rank stores becomes an
+// extra column of the implicit systems (its global unknown, remote_unknowns()) and its value
+// comes through MPI wherever the rows are applied explicitly (extend(), interpolate()).
 #pragma once
+
+#include <mpi.h>
 
 #include <array>
 #include <cstddef>
@@ -47,7 +52,7 @@ class OversetRows {
  public:
   OversetRows() = default;
   /// Maps `con` (assembled from the grid's blocks in their order) onto the layout's stored
-  /// points. Throws carena::Error when a donor is not stored here (another rank's block).
+  /// points. Over several ranks collective: every rank passes the same connectivity.
   OversetRows(const grid::Grid& grid, const Layout& layout, const overset::Connectivity& con);
 
   bool any() const { return !role_.empty(); }
@@ -63,12 +68,21 @@ class OversetRows {
   void add_row(std::size_t q, RowSink& a) const;
   /// phi at every interpolated point from its donors (repeated while donors are themselves
   /// interpolated, to 1e-14 of the field's scale), `hole_value` at holes (NaN: left as is).
-  /// Owned points only: exchange the field's copies before (donors) and after.
+  /// Owned points only: exchange the field's copies before (donors) and after. Collective.
   void interpolate(std::vector<double>& phi, double hole_value) const;
+  /// Other ranks' points that the rows here take as donors, as their global unknowns: column
+  /// stored points + k of the implicit systems is remote_unknowns()[k] (empty on one rank).
+  const std::vector<long>& remote_unknowns() const { return remote_.unknown; }
+  /// The columns the rows may reference: the layout's stored points, then the remote donors.
+  std::size_t columns() const { return stored_ + remote_.unknown.size(); }
+  /// phi (one value per stored point) followed by the remote donors' values: the vector that
+  /// the rows multiply. Collective over the layout's ranks.
+  void extend(const std::vector<double>& phi, std::vector<double>& out) const;
   /// iblank per stored point: 1 active, 0 hole, -1 interpolated.
   int iblank(std::size_t q) const {
     return role_.empty() ? 1 : role_[q] == 0 ? 1 : role_[q] == 2 ? 0 : -1;
   }
+  /// Counts over all ranks.
   std::size_t receptors() const { return receptors_; }
   std::size_t orphans() const { return orphans_; }
   std::size_t holes() const { return holes_; }
@@ -83,7 +97,24 @@ class OversetRows {
   std::vector<Row> rows_;
   std::vector<long> row_of_;  ///< per stored point: index into rows_ (-1: none)
   std::size_t receptors_ = 0, orphans_ = 0, holes_ = 0;
-  bool chained_ = false;  ///< some donor is itself interpolated
+  bool chained_ = false;  ///< some donor is itself interpolated (on any rank)
+  std::size_t stored_ = 0;
+  MPI_Comm comm_ = MPI_COMM_SELF;
+  int ranks_ = 1;
+  /// The remote donors: what each rank sends and receives (MPI_Alltoallv), slots rank by rank.
+  struct Remote {
+    std::vector<long> unknown;  ///< per slot
+    std::vector<int> recv_counts, recv_displs;
+    std::vector<std::size_t> send;  ///< stored points whose values other ranks take
+    std::vector<int> send_counts, send_displs;
+  } remote_;
+  /// The remote donors' values, slot by slot (collective).
+  void fetch(const std::vector<double>& phi, std::vector<double>& far) const;
+  /// phi at stored point or remote slot d.
+  double value(const std::vector<double>& phi, const std::vector<double>& far,
+               std::size_t d) const {
+    return d < stored_ ? phi[d] : far[d - stored_];
+  }
 };
 
 /// The overset views of a grid's blocks (Wall patches close bodies, Overset patches are outer

@@ -103,7 +103,9 @@ void Projection::build_matrix() {
   // Rows of -L (positive diagonal); L is the face-flux Laplacian of the correction.
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
-  matrix_.reset(n);
+  const OversetRows* overset = bcs_.overset();
+  matrix_.reset(n, overset != nullptr ? overset->columns() : n);
+  solver_.set_extra_columns(overset != nullptr ? &overset->remote_unknowns() : nullptr);
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
     matrix_.begin_row(q);

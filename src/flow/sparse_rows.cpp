@@ -1,12 +1,14 @@
 #include "flow/sparse_rows.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace carena::flow {
 
-void SparseRows::reset(std::size_t rows) {
+void SparseRows::reset(std::size_t rows, std::size_t columns) {
   ptr_.assign(rows + 1, 0);
-  where_.assign(rows, -1);
+  where_.assign(std::max(rows, columns), -1);
   cols_.clear();
   values_.clear();
   current_ = 0;

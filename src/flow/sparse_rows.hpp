@@ -10,7 +10,9 @@ namespace carena::flow {
 class SparseRows {
  public:
   explicit SparseRows(std::size_t rows = 0) { reset(rows); }
-  void reset(std::size_t rows);
+  /// Rows and columns 0..rows-1, and the columns from `rows` to `columns` - 1 that stand for
+  /// unknowns stored on no row here (other ranks' overset donors, OversetRows::columns()).
+  void reset(std::size_t rows, std::size_t columns = 0);
   /// Starts row `r`; rows must be started in increasing order, each once.
   void begin_row(std::size_t r);
   /// Adds `value` at column `col` of the current row (inline: the assembly's innermost call).
@@ -34,7 +36,7 @@ class SparseRows {
   const std::vector<double>& values() const { return values_; }
   /// Diagonal entry of row r (0 if absent).
   double diagonal(std::size_t r) const;
-  /// y = A x.
+  /// y = A x (x holds every column: the rows' points, then any further columns).
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
 
  private:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 #include "core/error.hpp"
 #include "overset/surface_weights.hpp"
@@ -77,88 +78,112 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
   const auto& p = solver.pressure();
   const VelocityDifferences du = velocity_differences(solver);
 
-  // The nodes of every wall patch held here (all of them when overset walls may overlap, to
-  // rank them; else the chosen ones), as forces::integrate takes them.
+  // The nodes of a wall patch as forces::integrate takes them; with `values`, the pressure and
+  // the stress at them too (the patch's block must be held here).
   struct PatchNodes {
     forces::SurfaceNodes nodes;
     int sign = 1;  ///< +1 when x_u x x_v points into the fluid
     int grid_block = 0;
+    std::size_t patch = 0;  ///< its index among the block's patches
     bool chosen = false;
   };
+  const auto patch_nodes = [&](int gb, std::size_t pi, bool values) -> std::optional<PatchNodes> {
+    const grid::Block& block = grid.blocks[static_cast<std::size_t>(gb)];
+    const grid::Patch& patch = block.patches()[pi];
+    const int d = grid::face_direction(patch.face);
+    const bool max_face = grid::face_is_max(patch.face);
+    const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
+    const int b1 = patch.begin[0], b2 = patch.begin[1];
+    // Patch ranges count points; the cells integrated are those between a patch's own points,
+    // so a face split into adjacent wall patches should share the boundary point.
+    const int e1 = patch.end[0] < 0 ? block.dim(t1) : std::min(patch.end[0], block.dim(t1));
+    const int e2 = patch.end[1] < 0 ? block.dim(t2) : std::min(patch.end[1], block.dim(t2));
+    PatchNodes w;
+    forces::SurfaceNodes& s = w.nodes;
+    s.nu = e1 - b1;
+    s.nv = e2 - b2;
+    if (s.nu < 2 || s.nv < 2) return std::nullopt;  // a line or a point carries no area
+    const int blk = values ? lay.layout_block(gb) : -1;
+    for (int v = b2; v < e2; ++v) {
+      for (int u = b1; u < e1; ++u) {
+        std::array<int, 3> ijk{};
+        ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
+        ijk[static_cast<std::size_t>(t1)] = u;
+        ijk[static_cast<std::size_t>(t2)] = v;
+        s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2]), gb));
+        if (!values) continue;
+        // The stored point (periodic planes map back to plane 0).
+        const auto q = lay.stored(blk, ijk);
+        s.p.push_back(spec.rho * p[q]);
+        s.tau.push_back(viscous_stress(solver, du, q, spec.rho));
+      }
+    }
+    // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
+    // rejects other grids); the fluid lies toward increasing xi^d on a min face.
+    const double into_fluid = (max_face ? -1.0 : 1.0) * (d == 1 ? -1.0 : 1.0);
+    w.sign = into_fluid > 0 ? 1 : -1;
+    w.grid_block = gb;
+    w.patch = pi;
+    w.chosen = chosen(spec, patch);
+    return w;
+  };
+  // The chosen walls held here (every wall when overset walls may overlap, to rank them).
   const bool overset = solver.overset().any();
   std::vector<PatchNodes> walls;
   for (int blk = 0; blk < lay.blocks(); ++blk) {
-    const grid::Block& block = grid.blocks[static_cast<std::size_t>(lay.grid_block(blk))];
-    for (const grid::Patch& patch : block.patches()) {
-      const bool take = chosen(spec, patch);
-      if (!take && !(overset && patch.kind == grid::BoundaryKind::Wall)) continue;
-      const int d = grid::face_direction(patch.face);
-      const bool max_face = grid::face_is_max(patch.face);
-      const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
-      const int b1 = patch.begin[0], b2 = patch.begin[1];
-      // Patch ranges count points; the cells integrated are those between a patch's own points,
-      // so a face split into adjacent wall patches should share the boundary point.
-      const int e1 = patch.end[0] < 0 ? block.dim(t1) : std::min(patch.end[0], block.dim(t1));
-      const int e2 = patch.end[1] < 0 ? block.dim(t2) : std::min(patch.end[1], block.dim(t2));
-      PatchNodes w;
-      forces::SurfaceNodes& s = w.nodes;
-      s.nu = e1 - b1;
-      s.nv = e2 - b2;
-      if (s.nu < 2 || s.nv < 2) continue;  // a line or a point carries no area
-      for (int v = b2; v < e2; ++v) {
-        for (int u = b1; u < e1; ++u) {
-          std::array<int, 3> ijk{};
-          ijk[static_cast<std::size_t>(d)] = max_face ? block.dim(d) - 1 : 0;
-          ijk[static_cast<std::size_t>(t1)] = u;
-          ijk[static_cast<std::size_t>(t2)] = v;
-          s.x.push_back(solver.moved(block.point(ijk[0], ijk[1], ijk[2]), lay.grid_block(blk)));
-          // The stored point (periodic planes map back to plane 0).
-          const auto q = lay.stored(blk, ijk);
-          s.p.push_back(spec.rho * p[q]);
-          s.tau.push_back(viscous_stress(solver, du, q, spec.rho));
-        }
-      }
-      // x_t1 x x_t2 is +J grad(xi^d) for d = 0, 2 and -J grad(xi^d) for d = 1 (J > 0: Geometry
-      // rejects other grids); the fluid lies toward increasing xi^d on a min face.
-      const double into_fluid = (max_face ? -1.0 : 1.0) * (d == 1 ? -1.0 : 1.0);
-      w.sign = into_fluid > 0 ? 1 : -1;
-      w.grid_block = lay.grid_block(blk);
-      w.chosen = take;
-      walls.push_back(std::move(w));
+    const int gb = lay.grid_block(blk);
+    const auto& patches = grid.blocks[static_cast<std::size_t>(gb)].patches();
+    for (std::size_t pi = 0; pi < patches.size(); ++pi) {
+      if (!chosen(spec, patches[pi]) && !(overset && patches[pi].kind == grid::BoundaryKind::Wall))
+        continue;
+      if (auto w = patch_nodes(gb, pi, true)) walls.push_back(std::move(*w));
     }
   }
   // Overlapping walls of overset grids (a hull's and an appendage's, a body covered by two
   // grids): each wall cell's share of the surface that no better-ranked wall covers, after
   // USURP (overset::overlap_weights), so that nothing counts twice. The block's overset
-  // priority ranks its walls.
+  // priority ranks its walls. Every rank ranks the walls of the whole grid (the same on all;
+  // geometry only), and keeps the weights of its own.
   std::vector<std::vector<double>> weights(walls.size());
-  if (overset && walls.size() > 1) {
-    std::vector<overset::SurfaceGrid> surfaces;
-    const auto& priority = solver.settings().overset.priority;
-    for (const PatchNodes& w : walls) {
-      overset::SurfaceGrid g;
-      g.ni = w.nodes.nu;
-      g.nj = w.nodes.nv;
-      g.rank = priority.empty() ? 0 : priority[static_cast<std::size_t>(w.grid_block)];
-      g.points = w.nodes.x;
-      if (w.sign < 0) {  // area vectors into the fluid: reverse each row
-        for (int b = 0; b < g.nj; ++b) {
-          const auto row = g.points.begin() + static_cast<std::ptrdiff_t>(b) * g.ni;
-          std::reverse(row, row + g.ni);
-        }
+  if (overset) {
+    std::vector<PatchNodes> all;
+    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
+      const auto& patches = grid.blocks[gb].patches();
+      for (std::size_t pi = 0; pi < patches.size(); ++pi) {
+        if (patches[pi].kind != grid::BoundaryKind::Wall) continue;
+        if (auto w = patch_nodes(static_cast<int>(gb), pi, false)) all.push_back(std::move(*w));
       }
-      surfaces.push_back(std::move(g));
     }
-    const auto faces = overset::overlap_weights(surfaces);
-    for (std::size_t m = 0; m < walls.size(); ++m) {
-      const int ni = surfaces[m].ni;
-      weights[m].resize(faces[m].size());
-      for (std::size_t f = 0; f < faces[m].size(); ++f) {
-        const auto a = static_cast<int>(f % static_cast<std::size_t>(ni - 1));
-        const auto b = static_cast<int>(f / static_cast<std::size_t>(ni - 1));
-        const int u = walls[m].sign < 0 ? ni - 2 - a : a;
-        weights[m][static_cast<std::size_t>(u) +
-                   static_cast<std::size_t>(ni - 1) * static_cast<std::size_t>(b)] = faces[m][f];
+    if (all.size() > 1) {
+      std::vector<overset::SurfaceGrid> surfaces;
+      const auto& priority = solver.settings().overset.priority;
+      for (const PatchNodes& w : all) {
+        overset::SurfaceGrid g;
+        g.ni = w.nodes.nu;
+        g.nj = w.nodes.nv;
+        g.rank = priority.empty() ? 0 : priority[static_cast<std::size_t>(w.grid_block)];
+        g.points = w.nodes.x;
+        if (w.sign < 0) {  // area vectors into the fluid: reverse each row
+          for (int b = 0; b < g.nj; ++b) {
+            const auto row = g.points.begin() + static_cast<std::ptrdiff_t>(b) * g.ni;
+            std::reverse(row, row + g.ni);
+          }
+        }
+        surfaces.push_back(std::move(g));
+      }
+      const auto faces = overset::overlap_weights(surfaces);
+      for (std::size_t m = 0; m < walls.size(); ++m) {
+        std::size_t at = 0;
+        while (all[at].grid_block != walls[m].grid_block || all[at].patch != walls[m].patch) ++at;
+        const int ni = surfaces[at].ni;
+        weights[m].resize(faces[at].size());
+        for (std::size_t f = 0; f < faces[at].size(); ++f) {
+          const auto a = static_cast<int>(f % static_cast<std::size_t>(ni - 1));
+          const auto b = static_cast<int>(f / static_cast<std::size_t>(ni - 1));
+          const int u = walls[m].sign < 0 ? ni - 2 - a : a;
+          weights[m][static_cast<std::size_t>(u) +
+                     static_cast<std::size_t>(ni - 1) * static_cast<std::size_t>(b)] = faces[at][f];
+        }
       }
     }
   }

@@ -14,9 +14,11 @@
 
 #include "../flow/mms_solution.hpp"
 #include "../flow/multiblock_grids.hpp"
+#include "../flow/overset_cylinder_grids.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
 #include "flow/petsc_session.hpp"
+#include "flow/wall_loads.hpp"
 #include "grid/split.hpp"
 #include "parallel/decompose.hpp"
 #include "turbulence/wall_distance.hpp"
@@ -157,6 +159,134 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
   std::printf("skewed cube, 2 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
   EXPECT_LT(d[0], 1e-10);
   EXPECT_LT(d[1], 1e-10);
+}
+
+// Overset grids over the ranks (issue 7: "blocks on different ranks donate to each other"). The
+// fields of the one-process run and of the run over the ranks, point by point: grid blocks
+// overlap, so points are matched by their grid block and their coordinates. The roles (iblank)
+// must agree exactly.
+std::array<double, 2> overset_difference(const FlowSolver& serial, const FlowSolver& par) {
+  const auto keyed = [](const FlowSolver& s, std::size_t q) {
+    return std::make_pair(s.layout().grid_block(s.layout().ijk(q).block),
+                          key(s.geometry().point(q)));
+  };
+  std::map<std::pair<int, Key>, std::size_t> at;
+  for (std::size_t q = 0; q < serial.layout().size(); ++q) {
+    if (serial.layout().owned(q)) at[keyed(serial, q)] = q;
+  }
+  std::array<double, 2> d{0.0, 0.0};
+  long missing = 0, roles = 0, compared = 0;
+  for (std::size_t q = 0; q < par.layout().size(); ++q) {
+    if (!par.layout().owned(q)) continue;
+    const auto it = at.find(keyed(par, q));
+    if (it == at.end()) {
+      ++missing;
+      continue;
+    }
+    ++compared;
+    roles += serial.overset().iblank(it->second) != par.overset().iblank(q);
+    for (std::size_t c = 0; c < 3; ++c)
+      d[0] = std::max(d[0], std::abs(serial.velocity()[c][it->second] - par.velocity()[c][q]));
+    d[1] = std::max(d[1], std::abs(serial.pressure()[it->second] - par.pressure()[q]));
+  }
+  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(roles, 0);
+  EXPECT_GT(compared, 0);
+  std::array<double, 2> global{0.0, 0.0};
+  MPI_Allreduce(d.data(), global.data(), 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return global;
+}
+
+FlowSettings tight_towed(int max_outer) {
+  FlowSettings s = test::towed_settings(max_outer);
+  const FlowSettings t = test::tight_settings(s.nu, s.dt);
+  s.outer_tolerance = t.outer_tolerance;
+  s.momentum.rtol = t.momentum.rtol;
+  s.momentum.atol = t.momentum.atol;
+  s.pressure.rtol = t.pressure.rtol;
+  s.pressure.atol = t.pressure.atol;
+  return s;
+}
+
+void expect_towed_runs_agree(const grid::Grid& g, const FlowSettings& s, const Distribution& dist,
+                             const char* what) {
+  FlowSolver serial(g, test::cylinder_conditions(), s);
+  FlowSolver par(g, test::cylinder_conditions(), s, dist);
+  serial.set_initial({}, {}, 0.0);
+  par.set_initial({}, {}, 0.0);
+  EXPECT_GT(par.overset().remote_unknowns().size(), 0u);  // donors across the ranks
+  for (int k = 0; k < 6; ++k) {
+    const auto rs = serial.step();
+    const auto rp = par.step();
+    EXPECT_EQ(rs.outer, rp.outer);
+    EXPECT_NEAR(rs.momentum_residual, rp.momentum_residual, 1e-8);
+  }
+  EXPECT_EQ(serial.overset().receptors(), par.overset().receptors());
+  EXPECT_EQ(serial.overset().holes(), par.overset().holes());
+  EXPECT_EQ(serial.overset().orphans(), par.overset().orphans());
+  EXPECT_GT(serial.uncovered_points(), 0);
+  EXPECT_EQ(serial.uncovered_points(), par.uncovered_points());
+  EXPECT_EQ(serial.lagged_assemblies(), par.lagged_assemblies());
+  const auto d = overset_difference(serial, par);
+  std::printf("%s: du %.3e dp %.3e\n", what, d[0], d[1]);
+  EXPECT_LT(d[0], 1e-9);
+  EXPECT_LT(d[1], 1e-9);
+}
+
+// The cylinder O-grid towed through the background (test_overset_flow.cpp), one block per
+// rank: every fringe of either grid takes its donors from the other rank, through the
+// interpolation rows of the implicit systems and the explicit interpolation; the lagged
+// assembly runs on each rank. Then a body of two blocks on different ranks (the O-grid and a
+// collar around it, moving as one group), so that receptors of one moving grid have donors in
+// the other moving grid and in the background, on both ranks.
+TEST(MpiFlow, TowedCylinderOnOversetGridsOverTheRanksMatchesOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const grid::Grid g = test::cylinder_in_background();
+  const Distribution dist = over_world(g);
+  ASSERT_NE(dist.rank_of_block[0], dist.rank_of_block[1]);
+  expect_towed_runs_agree(g, tight_towed(6), dist, "towed cylinder, a grid per rank");
+  grid::Grid body = g;
+  body.blocks.push_back(
+      test::thin_ogrid("collar", 1.2, 2.2, 61, 11, 1.0, grid::BoundaryKind::Overset, "overset"));
+  FlowSettings s = tight_towed(6);
+  s.overset.priority = {0, 2, 1};
+  s.overset.group = {0, 1, 1};
+  s.moving_blocks = {1, 2};
+  expect_towed_runs_agree(body, s, {MPI_COMM_WORLD, {0, 1, 0}},
+                          "towed cylinder and collar, the body over both ranks");
+}
+
+// Wall loads of a body covered by two overlapping wall grids held by different ranks: each
+// rank ranks the walls of the whole grid, so the loads are those of one process
+// (test_overset_flow.cpp, WallLoadsCountABodyCoveredByTwoGridsOnce).
+TEST(MpiFlow, OverlappingWallsOnDifferentRanksCountOnce) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  grid::Grid g = test::cylinder_in_background();
+  g.blocks.push_back(
+      test::thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
+  std::vector<BoundaryCondition> conditions = test::cylinder_conditions();
+  conditions.push_back(conditions[0]);
+  conditions.back().patch = "second wall";
+  FlowSettings s;
+  s.nu = 0.01;
+  s.overset.priority = {0, 1, 2};
+  s.overset.group = {0, 1, 1};
+  FlowSolver serial(g, conditions, s);
+  FlowSolver par(g, conditions, s, {MPI_COMM_WORLD, {0, 1, 0}});
+  const auto p = [](const Eigen::Vector3d& x, double) { return x.x() + 0.3 * x.y(); };
+  serial.set_initial({}, p, 0.0);
+  par.set_initial({}, p, 0.0);
+  for (const std::vector<std::string>& patches :
+       {std::vector<std::string>{}, {"second wall"}, {"wall"}}) {
+    WallLoadsSpec spec;
+    spec.patches = patches;
+    const forces::Loads a = wall_loads(serial, g, spec);
+    const forces::Loads b = wall_loads(par, g, spec);
+    EXPECT_NEAR(a.area, b.area, 1e-13);
+    EXPECT_GT(a.area, 0.0);
+    EXPECT_NEAR((a.pressure_force - b.pressure_force).norm(), 0.0, 1e-13);
+    EXPECT_NEAR((a.pressure_moment - b.pressure_moment).norm(), 0.0, 1e-13);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,108 @@
+// The overset part of FlowSolver's time step (docs/overset.md): the moving blocks placed at a
+// time, the connectivity assembled again (directly, or taken from the lagged assembler that
+// foresaw this time), and the fields carried onto the new fringes.
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "flow/flow_solver.hpp"
+
+namespace carena::flow {
+
+void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
+  const GridMotion& m = settings_.motion;
+  for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
+    if (!moves(static_cast<int>(gb))) continue;
+    const grid::Block& from = built_.blocks[gb];
+    grid::Block& b = to.blocks[gb];
+    for (std::size_t p = 0; p < from.size(); ++p) {
+      const Eigen::Vector3d x =
+          m.position({from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]}, t);
+      for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
+    }
+  }
+}
+
+void FlowSolver::end_lagged_assembly() {
+  if (lagged_ && lagged_->pending()) (void)lagged_->wait();
+}
+
+void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time) {
+  if (moving_.empty()) return;
+  place_moving_blocks(t, placed_);
+  bool foreseen = false;
+  if (lagged_ && lagged_->pending()) {
+    // The positions are a function of time alone, so a connectivity assembled for this very
+    // time is the one a direct call would give.
+    auto timed = timers_.scope("overset assembly: of it, waiting for the lagged one");
+    overset::Connectivity c = lagged_->wait();
+    if (lagged_time_ == t) {
+      connectivity_ = std::move(c);
+      foreseen = true;
+    }
+  }
+  if (foreseen) {
+    ++lagged_hits_;
+  } else {
+    auto timed = timers_.scope("overset assembly: of it, direct assembly");
+    connectivity_ = assembler_.assemble(overset_views(placed_, settings_.overset));
+    ++direct_assemblies_;
+  }
+  if (lagged_ && next_time) {
+    if (ahead_.blocks.empty()) ahead_ = built_;
+    place_moving_blocks(*next_time, ahead_);
+    lagged_time_ = *next_time;
+    lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
+  }
+  OversetRows next(placed_, geo_.layout(), connectivity_);
+  const Layout& lay = geo_.layout();
+  std::vector<std::size_t> uncovered;
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
+      uncovered.push_back(q);
+  }
+  overset_ = std::move(next);
+  if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
+    projection_->rebuild();
+    for (auto& s : momentum_solvers_) s->reset();
+    return;
+  }
+  std::vector<std::vector<double>*> fields{&p_, &p_old_};
+  for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
+  // Receptors (those a body uncovered among them) from their donors, at every time level kept;
+  // holes rest.
+  for (auto* f : fields) overset_.interpolate(*f, 0.0);
+  {
+    // A hole that became active at once (the body moved more than the fringe's depth in one
+    // step) takes the mean of its neighbours that were not holes.
+    std::vector<char> fresh(lay.size(), 0);
+    for (const auto q : uncovered) fresh[q] = 1;
+    for (const auto q : uncovered) {
+      if (overset_.role(q) != OversetRole::Active) continue;
+      const Ijk p = lay.ijk(q);
+      for (auto* f : fields) {
+        double sum = 0.0;
+        int count = 0;
+        for (int d = 0; d < 3; ++d) {
+          if (lay.flat(p.block, d)) continue;
+          for (int s = -1; s <= 1; s += 2) {
+            const long nb = lay.neighbour(p, d, s);
+            if (nb < 0 || fresh[static_cast<std::size_t>(nb)] != 0 ||
+                overset_.role(static_cast<std::size_t>(nb)) == OversetRole::Hole)
+              continue;
+            sum += (*f)[static_cast<std::size_t>(nb)];
+            ++count;
+          }
+        }
+        if (count > 0) (*f)[q] = sum / count;
+      }
+    }
+    uncovered_ += std::lround(lay.sum(static_cast<double>(uncovered.size())));  // all ranks'
+  }
+  projection_->rebuild();
+  for (auto& s : momentum_solvers_) s->reset();
+}
+
+}  // namespace carena::flow
