@@ -55,6 +55,8 @@ BlockView view_of(const grid::Block& block, int group, int priority) {
     const FaceRange r{p.face, p.begin, p.end};
     if (p.kind == grid::BoundaryKind::Wall) v.walls.push_back(r);
     if (p.kind == grid::BoundaryKind::Overset) v.outer.push_back(r);
+    if (p.kind == grid::BoundaryKind::Interface && p.neighbour_block >= 0)
+      v.joined.push_back(p.neighbour_block);
   }
   return v;
 }

@@ -47,6 +47,10 @@ struct BlockView {
   int priority = 0;
   /// False for walls that bound the domain (a tank floor) rather than a body.
   bool cuts_holes = true;
+  /// Blocks (indices among the views) joined to this one by point-matched interfaces: they
+  /// continue it and share its interface points, so they neither donate to it nor take its
+  /// donations (a background split into sub-blocks stays one grid).
+  std::vector<int> joined;
 
   std::size_t size() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

@@ -1,5 +1,6 @@
 #include "overset/donor_search.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace carena::overset {
@@ -94,6 +95,8 @@ std::vector<CandidateList> DonorSearch::run(const std::vector<BlockView>& blocks
   for (std::size_t a = 0; a < nb; ++a) {
     for (std::size_t b = 0; b < nb; ++b) {
       if (a == b || locators[a]->bounds().intersection(locators[b]->bounds()).isEmpty()) continue;
+      const auto& joined = blocks[a].joined;
+      if (std::find(joined.begin(), joined.end(), static_cast<int>(b)) != joined.end()) continue;
       const std::pair<int, int> key{static_cast<int>(a), static_cast<int>(b)};
       const bool same_group = blocks[a].group == blocks[b].group;
       std::vector<Hit> hits;

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "flow/flow_solver.hpp"
 #include "flow/wall_loads.hpp"
+#include "grid/split.hpp"
 #include "mms_solution.hpp"
 #include "overset_cylinder_grids.hpp"
 #include "overset_grids.hpp"
@@ -391,6 +392,28 @@ TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
     std::printf("conservative %d: fringe imbalance %.3e, uncorrected %.3e\n", conservative ? 1 : 0,
                 r.fringe_imbalance, r.fringe_imbalance_uncorrected);
   }
+}
+
+TEST(OversetFlow, BlocksJoinedByAnInterfaceDoNotDonateToEachOther) {
+  // A stretched background cut into three sub-blocks along y, joined by point-matched
+  // interfaces: they are one grid, and the points of their shared planes are the same points.
+  // Searched against each other, the smaller cell across a cut would cover a shared-plane point
+  // and make it a receptor of its own copy (measured: the momentum solve then diverged).
+  grid::Grid g = cylinder_in_background();
+  for (auto& y : g.blocks[0].coord(1)) y = 4.0 * std::sinh(1.5 * y / 4.0) / std::sinh(1.5);
+  grid::Grid h = grid::split_block(g.blocks[0], {1, 3, 1});
+  h.blocks.push_back(g.blocks[1]);
+  FlowSettings s = towed_settings(6);
+  s.overset.priority = {0, 0, 0, 1};
+  s.moving_blocks = {3};
+  FlowSolver solver(h, cylinder_conditions(), s);
+  solver.set_initial({}, {}, 0.0);
+  std::size_t across = 0;
+  for (const auto& r : solver.connectivity().receptors)
+    across += r.block != 3 && r.donor_block != 3;
+  EXPECT_EQ(across, 0u);
+  EXPECT_EQ(solver.overset().orphans(), 0u);
+  for (int k = 0; k < 3; ++k) EXPECT_NO_THROW(solver.step());
 }
 
 TEST(OversetFlow, SetUpErrors) {
