@@ -12,17 +12,6 @@
 
 namespace carena::flow {
 
-namespace {
-
-/// The layout block of each grid block (-1: not stored on this rank).
-std::vector<int> layout_blocks(const grid::Grid& grid, const Layout& layout) {
-  std::vector<int> out(grid.blocks.size(), -1);
-  for (int b = 0; b < layout.blocks(); ++b) out[static_cast<std::size_t>(layout.grid_block(b))] = b;
-  return out;
-}
-
-}  // namespace
-
 bool has_overset_patches(const grid::Grid& grid) {
   for (const auto& b : grid.blocks) {
     for (const auto& p : b.patches()) {
@@ -60,39 +49,95 @@ std::vector<overset::BlockView> overset_views(const grid::Grid& grid,
 }
 
 OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
-                         const overset::Connectivity& con)
+                         const overset::Connectivity& con,
+                         const std::vector<grid::BlockOrigin>& origin)
     : stored_(layout.size()), comm_(layout.comm()), ranks_(layout.ranks()) {
   const std::size_t n = layout.size();
   role_.assign(n, 0);
   inner_.assign(n, 0);
   row_of_.assign(n, -1);
-  const std::vector<int> blocks = layout_blocks(grid, layout);
-  // The stored point of a grid block's point (periodic planes wrap onto their twin), and whether
-  // the grid point is that stored point itself (not its periodic repeat).
-  const auto stored = [&](int gb, std::size_t point, bool* own) -> long {
-    const int b = blocks[static_cast<std::size_t>(gb)];
-    if (b < 0) return -1;
-    const grid::Block& block = grid.blocks[static_cast<std::size_t>(gb)];
+  // The solver's blocks cut from each assembled block (without origins: the same blocks).
+  std::vector<grid::BlockOrigin> from = origin;
+  if (from.empty()) {
+    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
+      from.push_back({static_cast<int>(gb), {0, 0, 0}, grid.blocks[gb].dims()});
+  }
+  std::vector<std::vector<int>> pieces(grid.blocks.size());
+  for (std::size_t gb = 0; gb < from.size(); ++gb)
+    pieces[static_cast<std::size_t>(from[gb].block)].push_back(static_cast<int>(gb));
+  std::vector<int> blocks(from.size(), -1);  // the layout block of each solver block
+  for (int b = 0; b < layout.blocks(); ++b)
+    blocks[static_cast<std::size_t>(layout.grid_block(b))] = b;
+  // The solver blocks holding an assembled block's point, with the point's index there.
+  const auto places = [&](int ab, std::size_t point) {
+    const grid::Block& block = grid.blocks[static_cast<std::size_t>(ab)];
     const auto ni = static_cast<std::size_t>(block.ni());
     const auto nj = static_cast<std::size_t>(block.nj());
     const std::array<int, 3> p{static_cast<int>(point % ni), static_cast<int>((point / ni) % nj),
                                static_cast<int>(point / (ni * nj))};
+    std::vector<std::pair<int, std::array<int, 3>>> out;
+    for (const int gb : pieces[static_cast<std::size_t>(ab)]) {
+      const grid::BlockOrigin& o = from[static_cast<std::size_t>(gb)];
+      std::array<int, 3> l{};
+      bool inside = true;
+      for (std::size_t d = 0; d < 3; ++d) {
+        l[d] = p[d] - o.offset[d];
+        inside = inside && l[d] >= 0 && l[d] < o.dims[d];
+      }
+      if (inside) out.emplace_back(gb, l);
+    }
+    return out;
+  };
+  // The stored point of a solver block's point (periodic planes wrap onto their twin; -1: not
+  // held here), and whether the point is that stored point itself (not its periodic repeat).
+  const auto stored = [&](int gb, const std::array<int, 3>& l, bool* own) -> long {
+    const int b = blocks[static_cast<std::size_t>(gb)];
+    if (b < 0) return -1;
     if (own != nullptr) {
       *own = true;
-      for (int d = 0; d < 3; ++d) *own = *own && p[static_cast<std::size_t>(d)] < layout.n(b, d);
+      for (int d = 0; d < 3; ++d) *own = *own && l[static_cast<std::size_t>(d)] < layout.n(b, d);
     }
-    return static_cast<long>(layout.stored(b, p));
+    return static_cast<long>(layout.stored(b, l));
   };
-  // The stored point whose row a fringe point of the connectivity is here (-1: another rank's,
-  // or a periodic repeat).
-  const auto target = [&](int gb, std::size_t point) -> long {
-    bool own = false;
-    const long q = stored(gb, point, &own);
-    return q < 0 || !own || !layout.owned(static_cast<std::size_t>(q)) ? -1 : q;
+  // The stored point whose row an assembled point's role is here (-1: another rank's, or a
+  // periodic repeat).
+  const auto target = [&](int ab, std::size_t point) -> long {
+    for (const auto& [gb, l] : places(ab, point)) {
+      bool own = false;
+      const long q = stored(gb, l, &own);
+      if (q >= 0 && own && layout.owned(static_cast<std::size_t>(q))) return q;
+    }
+    return -1;
+  };
+  // Donor nodes another rank stores: requested from their rank by (solver block, i, j, k); a
+  // row holds n + request id until the slots are known.
+  const auto ranks = static_cast<std::size_t>(ranks_);
+  std::vector<std::vector<long>> asked(ranks);  // per rank: (block, i, j, k)
+  std::vector<int> request_rank;
+  std::vector<std::size_t> request_pos;
+  std::map<std::pair<int, std::array<int, 3>>, std::size_t> request_of;
+  constexpr std::size_t kAsk = 4;
+  // The column of an assembled point: a stored point here, else a request.
+  const auto column = [&](int ab, std::size_t point) -> std::size_t {
+    const auto at = places(ab, point);
+    for (const auto& [gb, l] : at) {
+      const long q = stored(gb, l, nullptr);
+      if (q >= 0) return static_cast<std::size_t>(q);
+    }
+    if (at.empty()) throw Error("overset: a donor point lies in no block of the solver's grid");
+    const auto& [gb, l] = at.front();
+    const auto [it, fresh] = request_of.try_emplace({gb, l}, request_rank.size());
+    if (fresh) {
+      const int r = layout.rank_of_block(gb);
+      auto& list = asked[static_cast<std::size_t>(r)];
+      request_rank.push_back(r);
+      request_pos.push_back(list.size() / kAsk);
+      list.insert(list.end(), {gb, l[0], l[1], l[2]});
+    }
+    return n + it->second;
   };
   // holes first, then rows (a point both a hole and a receptor cannot occur)
   for (std::size_t gb = 0; gb < con.iblank.size() && gb < grid.blocks.size(); ++gb) {
-    if (blocks[gb] < 0) continue;
     const auto& ib = con.iblank[gb];
     for (std::size_t p = 0; p < ib.size(); ++p) {
       if (ib[p] != 0) continue;
@@ -110,24 +155,6 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     row_of_[uq] = static_cast<long>(rows_.size());
     rows_.push_back(Row{uq, std::move(donors), std::move(weights)});
   };
-  // Donor nodes another rank stores: requested from their rank by (grid block, point); a row
-  // holds n + request id until the slots are known.
-  const auto ranks = static_cast<std::size_t>(ranks_);
-  std::vector<std::vector<long>> asked(ranks);  // per rank: (grid block, point) pairs
-  std::vector<int> request_rank;
-  std::vector<std::size_t> request_pos;
-  std::map<std::pair<int, std::size_t>, std::size_t> request_of;
-  const auto remote = [&](int gb, std::size_t point) -> std::size_t {
-    const auto [it, fresh] = request_of.try_emplace({gb, point}, request_rank.size());
-    if (fresh) {
-      const int r = layout.rank_of_block(gb);
-      request_rank.push_back(r);
-      request_pos.push_back(asked[static_cast<std::size_t>(r)].size() / 2);
-      asked[static_cast<std::size_t>(r)].insert(asked[static_cast<std::size_t>(r)].end(),
-                                                {gb, static_cast<long>(point)});
-    }
-    return n + it->second;
-  };
   for (const auto& r : con.receptors) {
     const long q = target(r.block, r.point);
     if (q < 0) continue;
@@ -135,9 +162,7 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     std::vector<double> weights;
     for (std::size_t k = 0; k < 8; ++k) {
       if (r.weights[k] == 0.0) continue;
-      const long d = stored(r.donor_block, r.donor_points[k], nullptr);
-      const std::size_t ud =
-          d >= 0 ? static_cast<std::size_t>(d) : remote(r.donor_block, r.donor_points[k]);
+      const std::size_t ud = column(r.donor_block, r.donor_points[k]);
       const auto at = std::find(donors.begin(), donors.end(), ud);
       if (at != donors.end()) {  // a periodic repeat of another node (a one-cell-thick grid)
         weights[static_cast<std::size_t>(at - donors.begin())] += r.weights[k];
@@ -154,8 +179,8 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     if (q < 0) continue;
     std::vector<std::size_t> donors;
     std::vector<double> weights;
-    for (const auto p : o.neighbours) {  // the orphan's own block: stored here
-      donors.push_back(static_cast<std::size_t>(stored(o.block, p, nullptr)));
+    for (const auto p : o.neighbours) {
+      donors.push_back(column(o.block, p));
       weights.push_back(1.0 / static_cast<double>(o.neighbours.size()));
     }
     add(q, std::move(donors), std::move(weights), o.kind != overset::FringeKind::Outer);
@@ -185,7 +210,7 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     auto& m = remote_;
     m.recv_counts.assign(ranks, 0);
     for (std::size_t r = 0; r < ranks; ++r)
-      m.recv_counts[r] = static_cast<int>(asked[r].size() / 2);
+      m.recv_counts[r] = static_cast<int>(asked[r].size() / kAsk);
     m.send_counts.assign(ranks, 0);
     MPI_Alltoall(m.recv_counts.data(), 1, MPI_INT, m.send_counts.data(), 1, MPI_INT, comm_);
     const auto displs = [&](const std::vector<int>& counts, std::vector<int>& out, int per) {
@@ -193,35 +218,42 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
       for (std::size_t r = 1; r < ranks; ++r) out[r] = out[r - 1] + per * counts[r - 1];
       return out.back() + per * counts.back();
     };
-    std::vector<int> c2(ranks), r2(ranks), cd, rd;
+    constexpr int kAskInt = static_cast<int>(kAsk);
+    std::vector<int> c2(ranks), r2(ranks), cd, rd, ca(ranks), ra(ranks), cad, rad;
     for (std::size_t r = 0; r < ranks; ++r) {
-      c2[r] = 2 * m.recv_counts[r];
-      r2[r] = 2 * m.send_counts[r];
+      c2[r] = kAskInt * m.recv_counts[r];
+      r2[r] = kAskInt * m.send_counts[r];
+      ca[r] = 2 * m.recv_counts[r];  // the answers: (unknown, role)
+      ra[r] = 2 * m.send_counts[r];
     }
-    const int asked_total = displs(m.recv_counts, cd, 2);
-    const int served_total = displs(m.send_counts, rd, 2);
+    const int asked_total = displs(m.recv_counts, cd, kAskInt);
+    const int served_total = displs(m.send_counts, rd, kAskInt);
+    (void)displs(m.recv_counts, cad, 2);
+    (void)displs(m.send_counts, rad, 2);
     std::vector<long> out(static_cast<std::size_t>(asked_total)),
         in(static_cast<std::size_t>(served_total));
     for (std::size_t r = 0; r < ranks; ++r)
       std::copy(asked[r].begin(), asked[r].end(), out.begin() + cd[r]);
     MPI_Alltoallv(out.data(), c2.data(), cd.data(), MPI_LONG, in.data(), r2.data(), rd.data(),
                   MPI_LONG, comm_);
-    std::vector<long> answer(in.size());
-    for (std::size_t k = 0; k < in.size(); k += 2) {
-      const long q = stored(static_cast<int>(in[k]), static_cast<std::size_t>(in[k + 1]), nullptr);
+    std::vector<long> answer(in.size() / kAsk * 2);
+    for (std::size_t k = 0; k < in.size(); k += kAsk) {
+      const std::array<int, 3> l{static_cast<int>(in[k + 1]), static_cast<int>(in[k + 2]),
+                                 static_cast<int>(in[k + 3])};
+      const long q = stored(static_cast<int>(in[k]), l, nullptr);
       if (q < 0) {
         throw Error(
-            fmt::format("overset: rank {} was asked for a donor of block '{}', which it "
+            fmt::format("overset: rank {} was asked for a donor in block {}, which it "
                         "does not hold",
-                        layout.rank(), grid.blocks[static_cast<std::size_t>(in[k])].name()));
+                        layout.rank(), in[k]));
       }
       m.send.push_back(static_cast<std::size_t>(q));
-      answer[k] = layout.unknown(static_cast<std::size_t>(q));
-      answer[k + 1] = role_[static_cast<std::size_t>(q)];
+      answer[k / kAsk * 2] = layout.unknown(static_cast<std::size_t>(q));
+      answer[k / kAsk * 2 + 1] = role_[static_cast<std::size_t>(q)];
     }
-    std::vector<long> back(out.size());
-    MPI_Alltoallv(answer.data(), r2.data(), rd.data(), MPI_LONG, back.data(), c2.data(), cd.data(),
-                  MPI_LONG, comm_);
+    std::vector<long> back(out.size() / kAsk * 2);
+    MPI_Alltoallv(answer.data(), ra.data(), rad.data(), MPI_LONG, back.data(), ca.data(),
+                  cad.data(), MPI_LONG, comm_);
     (void)displs(m.recv_counts, m.recv_displs, 1);
     (void)displs(m.send_counts, m.send_displs, 1);
     m.unknown.assign(request_rank.size(), -1);
@@ -229,7 +261,7 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
     for (std::size_t id = 0; id < request_rank.size(); ++id) {
       const auto r = static_cast<std::size_t>(request_rank[id]);
       slot[id] = static_cast<std::size_t>(m.recv_displs[r]) + request_pos[id];
-      const std::size_t at = static_cast<std::size_t>(cd[r]) + 2 * request_pos[id];
+      const std::size_t at = static_cast<std::size_t>(cad[r]) + 2 * request_pos[id];
       m.unknown[slot[id]] = back[at];
       chained_ = chained_ || back[at + 1] == 1;
     }

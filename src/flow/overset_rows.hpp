@@ -21,6 +21,7 @@
 #include "flow/layout.hpp"
 #include "flow/transport_stencil.hpp"
 #include "grid/block.hpp"
+#include "grid/split.hpp"
 #include "overset/assembler.hpp"
 #include "overset/connectivity.hpp"
 
@@ -51,9 +52,12 @@ enum class OversetRole : char { Active = 0, Interpolated = 1, Hole = 2 };
 class OversetRows {
  public:
   OversetRows() = default;
-  /// Maps `con` (assembled from the grid's blocks in their order) onto the layout's stored
-  /// points. Over several ranks collective: every rank passes the same connectivity.
-  OversetRows(const grid::Grid& grid, const Layout& layout, const overset::Connectivity& con);
+  /// Maps `con` (assembled from the blocks of `grid` in their order) onto the layout's stored
+  /// points. The layout's blocks are those of `grid`, or, with `origin`, blocks cut from them
+  /// (grid::split_grid: origin[b] places layout grid block b in `grid`). Over several ranks
+  /// collective: every rank passes the same connectivity.
+  OversetRows(const grid::Grid& grid, const Layout& layout, const overset::Connectivity& con,
+              const std::vector<grid::BlockOrigin>& origin = {});
 
   bool any() const { return !role_.empty(); }
   OversetRole role(std::size_t q) const {

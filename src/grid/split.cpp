@@ -16,6 +16,13 @@ std::size_t uz(int v) {
 std::array<int, 2> tangential(int d) {
   return {d == 0 ? 1 : 0, d == 2 ? 1 : 2};
 }
+/// The first point of each of np parts of n points (part p spans cuts[p] .. cuts[p + 1]).
+std::vector<int> part_starts(int n, int np) {
+  std::vector<int> cuts;
+  for (int p = 0; p <= np; ++p)
+    cuts.push_back(static_cast<int>((static_cast<long>(p) * (n - 1) + np / 2) / np));
+  return cuts;
+}
 }  // namespace
 
 Grid split_block(const Block& block, const std::array<int, 3>& parts) {
@@ -41,9 +48,7 @@ Grid split_block(const Block& block, const std::array<int, 3>& parts) {
         }
       }
     }
-    for (int p = 0; p <= np; ++p) {
-      cuts[uz(d)].push_back(static_cast<int>((static_cast<long>(p) * (n - 1) + np / 2) / np));
-    }
+    cuts[uz(d)] = part_starts(n, np);
   }
   const auto id = [&](int a, int b, int c) { return a + parts[0] * (b + parts[1] * c); };
   Grid grid;
@@ -118,6 +123,61 @@ Grid split_block(const Block& block, const std::array<int, 3>& parts) {
         grid.blocks.push_back(std::move(sub));
       }
   return grid;
+}
+
+Grid split_grid(const Grid& grid, const std::vector<std::array<int, 3>>& parts,
+                std::vector<BlockOrigin>* origin) {
+  const std::size_t nb = grid.blocks.size();
+  if (parts.size() != nb)
+    throw Error(fmt::format("split: {} part counts for {} blocks", parts.size(), nb));
+  const auto whole = [&](std::size_t b) { return parts[b] == std::array<int, 3>{1, 1, 1}; };
+  std::vector<int> first(nb + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b)
+    first[b + 1] = first[b] + parts[b][0] * parts[b][1] * parts[b][2];
+  Grid out;
+  if (origin != nullptr) origin->clear();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Block& block = grid.blocks[b];
+    if (whole(b)) {
+      Block copy = block;
+      for (auto& p : copy.patches()) {
+        if (p.neighbour_block < 0) continue;
+        const auto nbk = uz(p.neighbour_block);
+        if (p.kind == BoundaryKind::Interface && nbk < nb && !whole(nbk)) {
+          throw Error(fmt::format("block '{}': its interface '{}' joins block '{}', which is cut",
+                                  block.name(), p.name, grid.blocks[nbk].name()));
+        }
+        if (nbk < nb) p.neighbour_block = first[nbk];
+      }
+      out.blocks.push_back(std::move(copy));
+      if (origin != nullptr) origin->push_back({static_cast<int>(b), {0, 0, 0}, block.dims()});
+      continue;
+    }
+    Grid sub = split_block(block, parts[b]);
+    std::array<std::vector<int>, 3> cuts;
+    for (int d = 0; d < 3; ++d) cuts[uz(d)] = part_starts(block.dim(d), parts[b][uz(d)]);
+    for (std::size_t s = 0; s < sub.blocks.size(); ++s) {
+      Block& x = sub.blocks[s];
+      for (auto& p : x.patches()) {
+        if (p.kind == BoundaryKind::Interface) p.neighbour_block += first[b];
+        if (p.kind == BoundaryKind::Periodic && p.neighbour_block >= 0)
+          p.neighbour_block = first[b] + static_cast<int>(s);
+      }
+      if (origin != nullptr) {
+        // split_block's order: i parts fastest
+        const auto si = static_cast<int>(s);
+        const std::array<int, 3> part{si % parts[b][0], (si / parts[b][0]) % parts[b][1],
+                                      si / (parts[b][0] * parts[b][1])};
+        BlockOrigin o;
+        o.block = static_cast<int>(b);
+        for (std::size_t d = 0; d < 3; ++d) o.offset[d] = cuts[d][uz(part[d])];
+        o.dims = x.dims();
+        origin->push_back(o);
+      }
+      out.blocks.push_back(std::move(x));
+    }
+  }
+  return out;
 }
 
 }  // namespace carena::grid

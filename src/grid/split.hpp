@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "grid/block.hpp"
 
@@ -14,5 +15,19 @@ namespace carena::grid {
 /// Throws carena::Error naming the block when a direction has fewer than 3 points per part or a
 /// periodic direction is cut.
 Grid split_block(const Block& block, const std::array<int, 3>& parts);
+
+/// Where a block of a cut grid lies in the grid it was cut from.
+struct BlockOrigin {
+  int block = 0;                       ///< the uncut block
+  std::array<int, 3> offset{0, 0, 0};  ///< the uncut block's index of its point (0, 0, 0)
+  std::array<int, 3> dims{0, 0, 0};
+};
+
+/// Every block b of `grid` cut into parts[b] (split_block); the sub-blocks of a block follow one
+/// another in block order, with the interfaces renumbered. A block with interfaces of its own
+/// (to other blocks or to itself) can only stay whole ({1, 1, 1}). `origin`, when given,
+/// receives every new block's place in the uncut grid.
+Grid split_grid(const Grid& grid, const std::vector<std::array<int, 3>>& parts,
+                std::vector<BlockOrigin>* origin = nullptr);
 
 }  // namespace carena::grid
