@@ -81,10 +81,14 @@ class FlowJob : public Job {
     }
     // Under mpirun: the blocks over the ranks (a lone block cut into one part per rank along
     // its longest direction that is not periodic, unless flow.grid.split cuts it already).
+    // (Overset grids: their blocks cut where the ranks need it, the assembly on the uncut grid.)
     const ProcessGroup& group = process_group();
     Distribution dist;
+    read_overset_case(config, grid_, spec_);
     if (group.size > 1) {
-      if (grid_.blocks.size() == 1 && spec_.split == std::array<int, 3>{1, 1, 1}) {
+      if (has_overset_patches(grid_)) {
+        cut_for_ranks(grid_, spec_.settings, group.size, dist);
+      } else if (grid_.blocks.size() == 1 && spec_.split == std::array<int, 3>{1, 1, 1}) {
         const grid::Block& b = grid_.blocks[0];
         int longest = -1;
         for (int d = 0; d < 3; ++d) {
@@ -105,9 +109,9 @@ class FlowJob : public Job {
         grid_ = grid::split_block(b, parts);
       }
       decomposition_ = parallel::decompose(grid_, group.size);
-      dist = {MPI_COMM_WORLD, decomposition_.rank_of_block};
+      dist.comm = MPI_COMM_WORLD;
+      dist.rank_of_block = decomposition_.rank_of_block;
     }
-    read_overset_case(config, grid_, spec_);
     solver_ = std::make_unique<FlowSolver>(grid_, spec_.boundaries, spec_.settings, dist);
     if (solver_->overset().any()) {
       for (std::size_t q = 0; q < solver_->layout().size(); ++q)

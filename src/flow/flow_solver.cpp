@@ -71,6 +71,13 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
                 "': a symmetry plane cannot rotate with the grid (symmetry planes must stay "
                 "normal to a coordinate axis)");
   }
+  if (distribution.uncut) {
+    if (distribution.origin.size() != grid.blocks.size())
+      throw Error("flow: the cut grid's origins do not match its blocks");
+    origin_ = distribution.origin;
+  }
+  // The grid the overset assembly sees: the user's blocks, before any cut for the ranks.
+  const grid::Grid& uncut = distribution.uncut ? *distribution.uncut : grid;
   if (has_overset_patches(grid)) {
     // second-order upwind and the cross derivatives reach 2 points; the fourth-order scheme 3
     const int need = settings_.scheme == ConvectionScheme::FourthOrderUpwindBiased ? 3 : 2;
@@ -80,12 +87,12 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
           settings_.overset.assembly.fringe_depth, need,
           need == 3 ? " with the fourth-order convection ([flow.overset] fringe_depth = 3)" : ""));
     }
-    connectivity_ = assembler_.assemble(overset_views(grid, settings_.overset));
+    connectivity_ = assembler_.assemble(overset_views(uncut, settings_.overset));
     // The lagged assembler starts from this state: its group connectivity is then cached from
     // the same positions (those as built) as the direct one's, also after a restart.
     if (settings_.overset.lagged && settings_.motion.moving() && !settings_.moving_blocks.empty())
       lagged_ = std::make_unique<overset::LaggedAssembler>(assembler_);
-    overset_ = OversetRows(grid, geo_.layout(), connectivity_);
+    overset_ = OversetRows(uncut, geo_.layout(), connectivity_, origin_);
     bcs_.set_overset(&overset_);
   }
   if (settings_.motion.moving() && !settings_.moving_blocks.empty()) {
@@ -118,8 +125,18 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
               grid::to_string(kind));
         }
       }
-      built_ = grid;
-      placed_ = grid;
+      built_ = uncut;
+      placed_ = uncut;
+      uncut_moves_.assign(uncut.blocks.size(), 0);
+      for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
+        if (moves(static_cast<int>(gb)))
+          uncut_moves_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] = 1;
+      }
+      for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
+        if (moves(static_cast<int>(gb)) !=
+            (uncut_moves_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] != 0))
+          throw Error("flow: the pieces of a block cut for the ranks must all move or all rest");
+      }
     } else {
       moving_.clear();  // the whole grid moves: one rigid motion, no re-assembly
     }

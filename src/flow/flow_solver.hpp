@@ -160,6 +160,11 @@ class FlowSolver {
   Eigen::Vector3d moved(const Eigen::Vector3d& x0, int block = 0) const {
     return moves(block) ? settings_.motion.position(x0, time_) : x0;
   }
+  /// The block of the user's grid that grid block `block` was cut from (Distribution::origin;
+  /// `block` itself when nothing was cut). Overset priorities and groups refer to those.
+  int uncut_block(int block) const {
+    return origin_.empty() ? block : origin_[static_cast<std::size_t>(block)].block;
+  }
   /// Whether the motion moves grid block `block`.
   bool moves(int block) const {
     if (!settings_.motion.moving()) return false;
@@ -208,6 +213,10 @@ class FlowSolver {
   /// and per stored point whether it moves.
   grid::Grid built_, placed_;
   std::vector<char> moving_;
+  /// The blocks cut for the ranks (Distribution): the overset assembly works on the uncut grid
+  /// (built_, placed_, ahead_), each of whose blocks moves when its pieces move.
+  std::vector<grid::BlockOrigin> origin_;
+  std::vector<char> uncut_moves_;
   /// Lagged assembly (relative motion with [flow.overset] lagged): the assembler in its own
   /// thread, the grid placed at the time it assembles for, that time.
   std::unique_ptr<overset::LaggedAssembler> lagged_;

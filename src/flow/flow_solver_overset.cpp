@@ -14,7 +14,7 @@ namespace carena::flow {
 void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   const GridMotion& m = settings_.motion;
   for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
-    if (!moves(static_cast<int>(gb))) continue;
+    if (uncut_moves_[gb] == 0) continue;
     const grid::Block& from = built_.blocks[gb];
     grid::Block& b = to.blocks[gb];
     for (std::size_t p = 0; p < from.size(); ++p) {
@@ -56,7 +56,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     lagged_time_ = *next_time;
     lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
   }
-  OversetRows next(placed_, geo_.layout(), connectivity_);
+  OversetRows next(placed_, geo_.layout(), connectivity_, origin_);
   const Layout& lay = geo_.layout();
   std::vector<std::size_t> uncovered;
   for (std::size_t q = 0; q < lay.size(); ++q) {
@@ -79,7 +79,10 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     // step) takes the mean of its neighbours that were not holes.
     std::vector<char> fresh(lay.size(), 0);
     for (const auto q : uncovered) fresh[q] = 1;
+    std::size_t owned = 0;
     for (const auto q : uncovered) {
+      if (!lay.owned(q)) continue;  // a copy: its owner's value comes by the exchange
+      ++owned;
       if (overset_.role(q) != OversetRole::Active) continue;
       const Ijk p = lay.ijk(q);
       for (auto* f : fields) {
@@ -99,8 +102,10 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
         if (count > 0) (*f)[q] = sum / count;
       }
     }
-    uncovered_ += std::lround(lay.sum(static_cast<double>(uncovered.size())));  // all ranks'
+    uncovered_ += std::lround(lay.sum(static_cast<double>(owned)));  // all ranks'
   }
+  // the receptors' and the filled points' copies (halos, shared interface points)
+  for (auto* f : fields) lay.exchange(*f);
   projection_->rebuild();
   for (auto& s : momentum_solvers_) s->reset();
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "grid/block.hpp"
+#include "grid/split.hpp"
 
 namespace carena::parallel {
 class BlockHalos;
@@ -42,6 +43,11 @@ struct Ijk {
 struct Distribution {
   MPI_Comm comm = MPI_COMM_SELF;
   std::vector<int> rank_of_block;  ///< empty: every block on this rank
+  /// When blocks were cut for the ranks (grid::split_grid): the grid before the cut and where
+  /// each block lies in it. Overset grids are assembled on the uncut grid, so that the
+  /// connectivity does not depend on the cut. Empty: the grid's blocks are the user's own.
+  std::shared_ptr<const grid::Grid> uncut;
+  std::vector<grid::BlockOrigin> origin;
 };
 
 class Layout {

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/case.hpp"
 #include "core/log.hpp"
 #include "grid/grid_case.hpp"
+#include "grid/split.hpp"
+#include "parallel/decompose.hpp"
 
 namespace carena::flow {
 
@@ -57,6 +60,33 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
                   "points cut out (inside bodies or not needed)");
   ctx.summary.set("overset_assembly_seconds", con.stats.seconds_total, "s",
                   "wall time of the domain connectivity");
+}
+
+void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist) {
+  const auto parts = parallel::balancing_cuts(grid, ranks);
+  std::string cuts;
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    if (parts[b] == std::array<int, 3>{1, 1, 1}) continue;
+    cuts += fmt::format("{}'{}' into {} x {} x {}", cuts.empty() ? "" : ", ", grid.blocks[b].name(),
+                        parts[b][0], parts[b][1], parts[b][2]);
+  }
+  if (cuts.empty()) return;
+  auto uncut = std::make_shared<const grid::Grid>(grid);
+  std::vector<grid::BlockOrigin> origin;
+  grid = grid::split_grid(*uncut, parts, &origin);
+  std::vector<int> moving;
+  for (std::size_t gb = 0; gb < origin.size(); ++gb) {
+    const auto& m = settings.moving_blocks;
+    if (std::find(m.begin(), m.end(), origin[gb].block) != m.end())
+      moving.push_back(static_cast<int>(gb));
+  }
+  settings.moving_blocks = moving;
+  dist.uncut = std::move(uncut);
+  dist.origin = std::move(origin);
+  log().info(
+      "overset blocks cut for {} ranks: {} ({} blocks; the assembly works on the {} "
+      "uncut ones)",
+      ranks, cuts, grid.blocks.size(), dist.uncut->blocks.size());
 }
 
 std::string overset_state_text(const FlowSettings& f, const grid::Grid& grid) {

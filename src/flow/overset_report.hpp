@@ -29,6 +29,12 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 
 /// What a checkpoint's fields depend on beyond the flow settings: the overset settings, the
 /// blocks' ranks and groups, the moving blocks and the blocks' positions as built.
+/// Under mpirun: an overset grid's blocks cut so that `ranks` ranks balance
+/// (parallel::balancing_cuts), the uncut grid and the pieces' origins in `dist` (the assembly
+/// keeps working on the uncut grid) and the moving blocks renumbered onto their pieces. Logs
+/// what it cut; leaves everything as it is when the blocks balance already.
+void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist);
+
 std::string overset_state_text(const FlowSettings& settings, const grid::Grid& grid);
 
 /// The velocity at the start of a step, to measure its change over the step.

@@ -161,7 +161,9 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
         overset::SurfaceGrid g;
         g.ni = w.nodes.nu;
         g.nj = w.nodes.nv;
-        g.rank = priority.empty() ? 0 : priority[static_cast<std::size_t>(w.grid_block)];
+        g.rank = priority.empty()
+                     ? 0
+                     : priority[static_cast<std::size_t>(solver.uncut_block(w.grid_block))];
         g.points = w.nodes.x;
         if (w.sign < 0) {  // area vectors into the fluid: reverse each row
           for (int b = 0; b < g.nj; ++b) {

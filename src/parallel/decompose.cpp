@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
 
 #include "core/error.hpp"
@@ -53,6 +54,75 @@ Decomposition decompose(const grid::Grid& grid, int ranks) {
     d.points[r] += grid.blocks[b].size();
   }
   return d;
+}
+
+namespace {
+
+/// The busiest rank's load over the mean when pieces of the given sizes are scheduled as
+/// decompose() schedules blocks (largest first, each to the least loaded rank).
+double scheduled_imbalance(std::vector<double> pieces, int ranks) {
+  std::sort(pieces.begin(), pieces.end(), std::greater<>());
+  std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
+  double total = 0.0;
+  for (double p : pieces) {
+    *std::min_element(load.begin(), load.end()) += p;
+    total += p;
+  }
+  return total > 0.0 ? *std::max_element(load.begin(), load.end()) * ranks / total : 1.0;
+}
+
+/// The longest direction of a block that may be cut (not periodic), or -1.
+int cut_direction(const grid::Block& b) {
+  int longest = -1;
+  for (int d = 0; d < 3; ++d) {
+    bool periodic = false;
+    for (const auto& p : b.patches())
+      periodic =
+          periodic || (p.kind == grid::BoundaryKind::Periodic && grid::face_direction(p.face) == d);
+    if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
+  }
+  return longest;
+}
+
+}  // namespace
+
+std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks, double target) {
+  const std::size_t nb = grid.blocks.size();
+  std::vector<std::array<int, 3>> parts(nb, {1, 1, 1});
+  std::vector<int> count(nb, 1), direction(nb, -1);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const grid::Block& block = grid.blocks[b];
+    const bool joined =
+        std::any_of(block.patches().begin(), block.patches().end(),
+                    [](const grid::Patch& p) { return p.kind == grid::BoundaryKind::Interface; });
+    if (!joined) direction[b] = cut_direction(block);
+  }
+  const auto pieces = [&] {
+    std::vector<double> out;
+    for (std::size_t b = 0; b < nb; ++b) {
+      for (int k = 0; k < count[b]; ++k)
+        out.push_back(static_cast<double>(grid.blocks[b].size()) / count[b]);
+    }
+    return out;
+  };
+  for (int round = 0; round < 256; ++round) {
+    const auto p = pieces();
+    if (p.size() >= static_cast<std::size_t>(ranks) && scheduled_imbalance(p, ranks) <= target)
+      break;
+    std::size_t largest = 0;
+    for (std::size_t b = 1; b < nb; ++b) {
+      if (static_cast<double>(grid.blocks[b].size()) / count[b] >
+          static_cast<double>(grid.blocks[largest].size()) / count[largest])
+        largest = b;
+    }
+    const int d = direction[largest];
+    if (d < 0 || (grid.blocks[largest].dim(d) - 1) / (count[largest] + 1) < 2) break;
+    ++count[largest];
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (direction[b] >= 0) parts[b][static_cast<std::size_t>(direction[b])] = count[b];
+  }
+  return parts;
 }
 
 }  // namespace carena::parallel

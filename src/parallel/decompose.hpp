@@ -4,6 +4,7 @@
 // they balance badly.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -23,5 +24,13 @@ struct Decomposition {
 
 /// Throws carena::Error when there are fewer blocks than ranks.
 Decomposition decompose(const grid::Grid& grid, int ranks);
+
+/// Part counts per block (grid::split_grid) with which decompose() spreads the grid over
+/// `ranks` within `target` (the busiest rank's points over the mean): the block with the
+/// largest pieces gets one more part along its longest direction that is not periodic, until
+/// the balance is met or that block cannot be cut further (at least 3 points a part; blocks
+/// with interfaces of their own stay whole). All {1, 1, 1} when the blocks balance as they are.
+std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks,
+                                               double target = 1.1);
 
 }  // namespace carena::parallel

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <tuple>
 
 #include "../flow/mms_solution.hpp"
@@ -67,7 +68,10 @@ Distribution over_world(const grid::Grid& g) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0) std::printf("%s\n", d.report(g).c_str());
-  return {MPI_COMM_WORLD, d.rank_of_block};
+  Distribution out;
+  out.comm = MPI_COMM_WORLD;
+  out.rank_of_block = d.rank_of_block;
+  return out;
 }
 
 // The lid-driven cavity (walls, a pinned pressure level, a periodic thin direction) on 4 blocks
@@ -163,11 +167,11 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
 
 // Overset grids over the ranks (issue 7: "blocks on different ranks donate to each other"). The
 // fields of the one-process run and of the run over the ranks, point by point: grid blocks
-// overlap, so points are matched by their grid block and their coordinates. The roles (iblank)
-// must agree exactly.
+// overlap, so points are matched by their (uncut) grid block and their coordinates. The roles
+// (iblank) must agree exactly.
 std::array<double, 2> overset_difference(const FlowSolver& serial, const FlowSolver& par) {
   const auto keyed = [](const FlowSolver& s, std::size_t q) {
-    return std::make_pair(s.layout().grid_block(s.layout().ijk(q).block),
+    return std::make_pair(s.uncut_block(s.layout().grid_block(s.layout().ijk(q).block)),
                           key(s.geometry().point(q)));
   };
   std::map<std::pair<int, Key>, std::size_t> at;
@@ -208,10 +212,22 @@ FlowSettings tight_towed(int max_outer) {
   return s;
 }
 
+Distribution ranks_of(std::vector<int> rank_of_block) {
+  Distribution d;
+  d.comm = MPI_COMM_WORLD;
+  d.rank_of_block = std::move(rank_of_block);
+  return d;
+}
+
+/// The towed runs on one process and over the ranks; `cut` (with the distribution's origins)
+/// is the grid the ranks hold when blocks were cut for them, `moving` its moving blocks.
 void expect_towed_runs_agree(const grid::Grid& g, const FlowSettings& s, const Distribution& dist,
-                             const char* what) {
+                             const char* what, const grid::Grid* cut = nullptr,
+                             std::vector<int> moving = {}) {
   FlowSolver serial(g, test::cylinder_conditions(), s);
-  FlowSolver par(g, test::cylinder_conditions(), s, dist);
+  FlowSettings ps = s;
+  if (cut != nullptr) ps.moving_blocks = std::move(moving);
+  FlowSolver par(cut != nullptr ? *cut : g, test::cylinder_conditions(), ps, dist);
   serial.set_initial({}, {}, 0.0);
   par.set_initial({}, {}, 0.0);
   EXPECT_GT(par.overset().remote_unknowns().size(), 0u);  // donors across the ranks
@@ -252,8 +268,24 @@ TEST(MpiFlow, TowedCylinderOnOversetGridsOverTheRanksMatchesOneProcess) {
   s.overset.priority = {0, 2, 1};
   s.overset.group = {0, 1, 1};
   s.moving_blocks = {1, 2};
-  expect_towed_runs_agree(body, s, {MPI_COMM_WORLD, {0, 1, 0}},
+  expect_towed_runs_agree(body, s, ranks_of({0, 1, 0}),
                           "towed cylinder and collar, the body over both ranks");
+}
+
+// The background cut in two along x for the ranks (as the flow job cuts blocks that would
+// leave the ranks unbalanced): the assembly works on the uncut grid, so the connectivity and
+// the answer are those of one process on the uncut grid; the cut runs through the region the
+// O-grid sweeps, so donor cells and receptors lie on both sides of it and on its plane.
+TEST(MpiFlow, TowedCylinderWithTheBackgroundCutForTheRanksMatchesOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const grid::Grid g = test::cylinder_in_background();
+  Distribution dist;
+  dist.comm = MPI_COMM_WORLD;
+  dist.uncut = std::make_shared<const grid::Grid>(g);
+  const grid::Grid cut = grid::split_grid(g, {{2, 1, 1}, {1, 1, 1}}, &dist.origin);
+  ASSERT_EQ(cut.blocks.size(), 3u);
+  dist.rank_of_block = {0, 1, 1};
+  expect_towed_runs_agree(g, tight_towed(6), dist, "towed cylinder, the background cut", &cut, {2});
 }
 
 // Wall loads of a body covered by two overlapping wall grids held by different ranks: each
@@ -272,7 +304,7 @@ TEST(MpiFlow, OverlappingWallsOnDifferentRanksCountOnce) {
   s.overset.priority = {0, 1, 2};
   s.overset.group = {0, 1, 1};
   FlowSolver serial(g, conditions, s);
-  FlowSolver par(g, conditions, s, {MPI_COMM_WORLD, {0, 1, 0}});
+  FlowSolver par(g, conditions, s, ranks_of({0, 1, 0}));
   const auto p = [](const Eigen::Vector3d& x, double) { return x.x() + 0.3 * x.y(); };
   serial.set_initial({}, p, 0.0);
   par.set_initial({}, p, 0.0);
