@@ -143,6 +143,12 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   }
   projection_ =
       std::make_unique<Projection>(geo_, bcs_, settings_.pressure, settings_.overset.conservative);
+  if (!origin_.empty()) {  // the fringes' balance per block of the user's grid
+    std::vector<int> group;
+    for (int b = 0; b < geo_.layout().blocks(); ++b)
+      group.push_back(uncut_block(geo_.layout().grid_block(b)));
+    projection_->set_balance_groups(std::move(group), static_cast<int>(uncut.blocks.size()));
+  }
   stages_.add("convecting velocity", [this] { update_contravariant(); });
   stages_.add("momentum", [this] { solve_momentum(); });
   stages_.add("pressure", [this] { solve_pressure(); });
@@ -433,8 +439,11 @@ StepReport FlowSolver::step(double dt_limit) {
     if (!first) dt = std::min(dt, settings_.dt_growth * last_dt_);
   }
   // Land on the end without a sliver: the rest in one step when it is at most one step (to
-  // round-off), two equal steps when it is less than two.
-  if (dt_limit <= dt * (1.0 + 1e-9)) {
+  // round-off), two equal steps when it is less than two. A rest equal to dt to round-off
+  // keeps dt itself, so that a run stopped at t_end and resumed steps as the uninterrupted run.
+  if (std::abs(dt_limit - dt) <= 1e-9 * dt) {
+    // dt as it is
+  } else if (dt_limit <= dt) {
     dt = dt_limit;
   } else if (dt_limit < 2.0 * dt) {
     dt = 0.5 * dt_limit;

@@ -174,6 +174,8 @@ class Layout {
   long first_unknown() const { return first_unknown_; }
   MPI_Comm comm() const { return comm_; }
   int rank() const { return rank_; }
+  /// The blocks of the whole grid (on every rank).
+  int grid_blocks() const { return static_cast<int>(rank_of_block_.size()); }
   /// The rank that holds grid block gb.
   int rank_of_block(int gb) const { return rank_of_block_[static_cast<std::size_t>(gb)]; }
   int ranks() const { return ranks_; }

@@ -1,5 +1,8 @@
 #include "flow/projection.hpp"
 
+#include <mpi.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -267,7 +270,15 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
   // Per layout block: the net outward flux through the inner fringe faces, its through-flow
   // (half the sum of the faces' absolute fluxes) and their total face area sum |b_face|; and
   // the faces themselves (point, area) for the conservative correction.
-  const auto nb = static_cast<std::size_t>(lay.blocks());
+  // Per grid of the user's (Projection::set_balance_groups), over the ranks.
+  std::vector<int> group_of(static_cast<std::size_t>(lay.blocks()));
+  int groups = lay.grid_blocks();
+  for (int b = 0; b < lay.blocks(); ++b) group_of[uz(b)] = lay.grid_block(b);
+  if (!balance_group_.empty()) {
+    group_of = balance_group_;
+    groups = balance_groups_;
+  }
+  const auto nb = static_cast<std::size_t>(groups);
   std::vector<double> net(nb, 0.0), through(nb, 0.0), area(nb, 0.0);
   std::vector<std::pair<std::size_t, double>> fringe_faces;
   for (std::size_t q = 0; q < n; ++q) {
@@ -324,7 +335,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
         }
         div[q] += static_cast<double>(s) * flux;
         if (bcs_.replaced(m) && bcs_.overset()->inner(m)) {
-          const auto b = static_cast<std::size_t>(ijk.block);
+          const auto b = static_cast<std::size_t>(group_of[uz(ijk.block)]);
           net[b] += static_cast<double>(s) * flux;
           through[b] += 0.5 * std::abs(flux);
           if (kind == Face::Fringe) {
@@ -340,6 +351,17 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
       }
     }
   }
+  if (lay.ranks() > 1) {
+    std::vector<double> all(net);
+    all.insert(all.end(), through.begin(), through.end());
+    all.insert(all.end(), area.begin(), area.end());
+    MPI_Allreduce(MPI_IN_PLACE, all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM,
+                  lay.comm());
+    std::copy(all.begin(), all.begin() + static_cast<long>(nb), net.begin());
+    std::copy(all.begin() + static_cast<long>(nb), all.begin() + static_cast<long>(2 * nb),
+              through.begin());
+    std::copy(all.begin() + static_cast<long>(2 * nb), all.end(), area.begin());
+  }
   FringeBalance fb;
   for (std::size_t b = 0; b < nb; ++b) {
     fb.uncorrected += std::abs(net[b]);
@@ -350,16 +372,12 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     std::vector<double> delta(nb, 0.0);
     for (std::size_t b = 0; b < nb; ++b)
       if (area[b] > 0.0) delta[b] = -net[b] / area[b];
-    for (const auto& [q, ar] : fringe_faces) {
-      const double add = delta[static_cast<std::size_t>(lay.ijk(q).block)] * ar;
-      div[q] += add;
-      net[static_cast<std::size_t>(lay.ijk(q).block)] += add;
-    }
+    for (const auto& [q, ar] : fringe_faces)
+      div[q] += delta[static_cast<std::size_t>(group_of[uz(lay.ijk(q).block)])] * ar;
+    // what is left of each grid's net flux (the sums above are over every rank already)
+    for (std::size_t b = 0; b < nb; ++b) net[b] += delta[b] * area[b];
   }
   for (std::size_t b = 0; b < nb; ++b) fb.net += std::abs(net[b]);
-  fb.uncorrected = lay.sum(fb.uncorrected);
-  fb.net = lay.sum(fb.net);
-  fb.through = lay.sum(fb.through);
   if (balance) *balance = fb;
   return div;
 }

@@ -75,8 +75,17 @@ class Projection {
   }
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
+  /// The grid whose inner fringe each layout block's faces belong to, for the fringes' mass
+  /// balance (and the conservative correction): the blocks cut from one block of the user's
+  /// grid share its fringe, summed over the ranks. Default: each grid block its own.
+  void set_balance_groups(std::vector<int> group_of_layout_block, int groups) {
+    balance_group_ = std::move(group_of_layout_block);
+    balance_groups_ = groups;
+  }
 
  private:
+  std::vector<int> balance_group_;
+  int balance_groups_ = 0;
   /// How the face between an interior point and its neighbour m carries flux: Interior (momentum
   /// interpolation), Fixed (m's velocity through the face metrics plus, where m imposes it, the
   /// half_face_shift; untouched by the correction: imposed velocity or Neumann pressure),

@@ -31,3 +31,13 @@ add_test(NAME parallel.sst_plate_on_two_ranks
 set_tests_properties(parallel.sst_plate_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   PASS_REGULAR_EXPRESSION "match")
+
+# The towed overset cylinder: `carena run` on 1 rank against `mpirun -np 2 carena run` (the
+# background cut for the ranks), and a resumed 2-rank run.
+add_test(NAME parallel.overset_job_on_two_ranks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_ranks_overset.sh $<TARGET_FILE:carena>
+    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/flow/cases/restart_overset_towed.toml
+    ${PROJECT_BINARY_DIR}/test-output/overset_two_ranks)
+set_tests_properties(parallel.overset_job_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "match")
