@@ -1,4 +1,4 @@
-carena_add_gtest(test_parallel LABELS unit SOURCES test_halo.cpp PARTS core grid parallel)
+carena_add_gtest(test_parallel LABELS unit SOURCES test_halo.cpp test_decompose.cpp PARTS core grid parallel)
 
 # The flow solver over two MPI ranks against one process (mpirun -np 2; regression label, so
 # the sanitizer run of the unit tests leaves MPI out). CI runs as root: OpenMPI needs leave.

@@ -1,0 +1,109 @@
+// Cutting a multi-block grid for the ranks (grid::split_grid) and choosing the cuts that
+// balance them (parallel::balancing_cuts), unit: the pieces reproduce their block point for
+// point at the recorded origins, their interfaces match, and the chosen cuts meet the balance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "grid/interfaces.hpp"
+#include "grid/split.hpp"
+#include "parallel/decompose.hpp"
+
+namespace carena::parallel {
+namespace {
+
+using grid::Block;
+using grid::BoundaryKind;
+using grid::Face;
+
+/// A block of n points, its point ijk at (x0 + i, j^1.1, k); every face a far field.
+Block box(const std::string& name, std::array<int, 3> n, double x0) {
+  Block b(name, n[0], n[1], n[2]);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) b.set_point(i, j, k, {x0 + i, std::pow(j, 1.1), 1.0 * k});
+  for (int f = 0; f < 6; ++f) b.set_face(static_cast<Face>(f), BoundaryKind::FarField, "far");
+  return b;
+}
+
+TEST(SplitGrid, PiecesReproduceTheirBlockAtTheirOrigins) {
+  grid::Grid g;
+  g.blocks.push_back(box("small", {5, 5, 3}, -10.0));
+  g.blocks.push_back(box("large", {21, 9, 3}, 0.0));
+  g.blocks.back().set_face(Face::KMin, BoundaryKind::Periodic, "thin");
+  g.blocks.back().set_face(Face::KMax, BoundaryKind::Periodic, "thin");
+  g.blocks.push_back(box("last", {4, 4, 4}, 30.0));
+  std::vector<grid::BlockOrigin> origin;
+  const grid::Grid cut = grid::split_grid(g, {{1, 1, 1}, {3, 2, 1}, {1, 1, 1}}, &origin);
+  ASSERT_EQ(cut.blocks.size(), 8u);
+  ASSERT_EQ(origin.size(), 8u);
+  EXPECT_EQ(origin[0].block, 0);
+  EXPECT_EQ(origin[7].block, 2);
+  std::size_t large_points = 0;
+  for (std::size_t b = 0; b < cut.blocks.size(); ++b) {
+    const Block& piece = cut.blocks[b];
+    const grid::BlockOrigin& o = origin[b];
+    EXPECT_EQ(piece.dims(), o.dims);
+    const Block& from = g.blocks[static_cast<std::size_t>(o.block)];
+    for (int k = 0; k < piece.nk(); ++k)
+      for (int j = 0; j < piece.nj(); ++j)
+        for (int i = 0; i < piece.ni(); ++i)
+          ASSERT_EQ(piece.point(i, j, k),
+                    from.point(o.offset[0] + i, o.offset[1] + j, o.offset[2] + k));
+    if (o.block == 1) large_points += piece.size();
+  }
+  // 3 x 2 pieces share 2 planes in i and 1 in j
+  EXPECT_EQ(large_points, static_cast<std::size_t>((21 + 2) * (9 + 1) * 3));
+  // the pieces' interfaces name their partners in the cut grid, point-matched
+  const auto matches = grid::match_interfaces(cut);
+  EXPECT_EQ(matches.size(), 2u * (2 * 2 + 3 * 1));
+  for (std::size_t b = 1; b <= 6; ++b) {
+    bool periodic = false;
+    for (const auto& p : cut.blocks[b].patches())
+      periodic = periodic || (p.kind == BoundaryKind::Periodic && p.face == Face::KMin);
+    EXPECT_TRUE(periodic) << cut.blocks[b].name();
+  }
+}
+
+TEST(SplitGrid, BlocksJoinedByInterfacesStayWhole) {
+  grid::Grid g = grid::split_block(box("a", {9, 5, 3}, 0.0), {2, 1, 1});
+  g.blocks.push_back(box("b", {9, 5, 3}, 20.0));
+  // joined blocks cannot be cut, nor can a block joined to a cut one stay
+  EXPECT_THROW((void)grid::split_grid(g, {{1, 2, 1}, {1, 1, 1}, {1, 1, 1}}), Error);
+  // cutting another block renumbers the joined pair's interfaces
+  const grid::Grid cut = grid::split_grid(g, {{1, 1, 1}, {1, 1, 1}, {2, 1, 1}});
+  EXPECT_EQ(cut.blocks.size(), 4u);
+  EXPECT_EQ(grid::match_interfaces(cut).size(), 4u);
+}
+
+TEST(BalancingCuts, CutTheLargeBlockUntilTheRanksBalance) {
+  grid::Grid g;
+  g.blocks.push_back(box("background", {101, 41, 2}, 0.0));
+  g.blocks.back().set_face(Face::KMin, BoundaryKind::Periodic, "thin");
+  g.blocks.back().set_face(Face::KMax, BoundaryKind::Periodic, "thin");
+  g.blocks.push_back(box("body", {33, 9, 2}, 0.0));
+  for (const int ranks : {2, 3, 4}) {
+    const auto parts = balancing_cuts(g, ranks);
+    EXPECT_EQ(parts[1], (std::array<int, 3>{1, 1, 1})) << ranks;
+    EXPECT_EQ(parts[0][1], 1);
+    EXPECT_EQ(parts[0][2], 1);  // periodic: never cut
+    EXPECT_GT(parts[0][0], 1);
+    const grid::Grid cut = grid::split_grid(g, parts);
+    EXPECT_LE(decompose(cut, ranks).imbalance(), 1.1) << ranks;
+  }
+  // blocks that balance as they are stay whole
+  grid::Grid even;
+  even.blocks.push_back(box("a", {21, 21, 3}, 0.0));
+  even.blocks.push_back(box("b", {21, 21, 3}, 30.0));
+  for (const auto& p : balancing_cuts(even, 2)) EXPECT_EQ(p, (std::array<int, 3>{1, 1, 1}));
+  // a block joined to another by an interface stays whole, even if the balance suffers
+  grid::Grid joined = grid::split_block(box("a", {41, 41, 3}, 0.0), {2, 1, 1});
+  joined.blocks.push_back(box("b", {9, 9, 3}, 60.0));
+  const auto parts = balancing_cuts(joined, 4);
+  EXPECT_EQ(parts[0], (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(parts[1], (std::array<int, 3>{1, 1, 1}));
+}
+
+}  // namespace
+}  // namespace carena::parallel
