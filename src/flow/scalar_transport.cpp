@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "flow/overset_rows.hpp"
 
 namespace carena::flow {
 
@@ -66,7 +67,9 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   std::vector<double> rhs(n, 0.0);
-  rows_.reset(n);
+  const OversetRows* overset = bcs_.overset();
+  rows_.reset(n, overset != nullptr ? overset->columns() : n);
+  solver_.set_extra_columns(overset != nullptr ? &overset->remote_unknowns() : nullptr);
   RowSink a{&rows_};
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
@@ -122,7 +125,13 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
   }
   rows_.finish();
   std::vector<double> ax;
-  rows_.multiply(phi_, ax);
+  if (overset != nullptr && overset->any() && lay.ranks() > 1) {
+    std::vector<double> extended;  // other ranks' donors after the stored points
+    overset->extend(phi_, extended);
+    rows_.multiply(extended, ax);
+  } else {
+    rows_.multiply(phi_, ax);
+  }
   double r2 = 0.0, b2 = 0.0;
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;

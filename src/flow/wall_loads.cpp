@@ -234,6 +234,8 @@ std::vector<WallSample> wall_samples(const FlowSolver& solver, const grid::Grid&
         ijk[static_cast<std::size_t>(t1)] = w;
         ijk[static_cast<std::size_t>(t2)] = patch.begin[1];
         const auto q = lay.stored(blk, ijk);
+        // an overset wall another grid covers (its points interpolated or holes) is no sample
+        if (solver.overset().role(q) != OversetRole::Active) continue;
         const Eigen::Matrix3d tau = viscous_stress(solver, du, q, spec.rho);
         // the wall normal into the fluid (its sign does not matter for the tangential part
         // of tau n, which is the same for n and -n up to the sign; it is taken into the fluid)

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/summary.hpp"
+#include "flow/overset_rows.hpp"
 
 namespace carena::turbulence {
 
@@ -191,6 +192,12 @@ void SstModel::evaluate() {
     pw_[q] = t.w_production;
     dw_[q] = t.w_destruction;
   }
+  // Overset grids: the receptors' eddy viscosity from their donors (their own velocity
+  // gradients reach across the fringe into holes), none in holes.
+  if (const flow::OversetRows* overset = flow_.boundaries().overset(); overset && overset->any()) {
+    lay.exchange(nu_t_);  // the donors' copies
+    overset->interpolate(nu_t_, 0.0);
+  }
   lay.exchange(nu_t_);
 }
 
@@ -245,6 +252,16 @@ void SstModel::solve() {
     if (v < floor) {
       v = floor;
       clipped[q] = 1;
+    }
+  }
+  // Overset holes: no turbulence, and an omega that keeps the closure finite (their rows set
+  // both to 0; not clipping)
+  if (const flow::OversetRows* overset = flow_.boundaries().overset(); overset && overset->any()) {
+    for (std::size_t q = 0; q < lay.size(); ++q) {
+      if (overset->role(q) != flow::OversetRole::Hole) continue;
+      k_->value()[q] = 0.0;
+      w_->value()[q] = w_inf_;
+      clipped[q] = 0;
     }
   }
   double count = 0.0;

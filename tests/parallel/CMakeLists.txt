@@ -41,3 +41,12 @@ add_test(NAME parallel.overset_job_on_two_ranks
 set_tests_properties(parallel.overset_job_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   PASS_REGULAR_EXPRESSION "match")
+
+# SST on overset grids (cases/flatplate_sst_overset.toml): 1 rank against 2, the blocks cut.
+add_test(NAME parallel.sst_overset_plate_on_two_ranks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_ranks_sst.sh $<TARGET_FILE:carena>
+    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/flatplate_sst_overset.toml
+    ${PROJECT_BINARY_DIR}/test-output/sst_overset_two_ranks as-is)
+set_tests_properties(parallel.sst_overset_plate_on_two_ranks PROPERTIES LABELS regression TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "match")

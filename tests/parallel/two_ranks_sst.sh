@@ -4,10 +4,15 @@
 # skin friction along the plate and the drag must agree to 1e-8 of themselves. Tight tolerances
 # for every linear system, so that what is compared is the discretization and the parallel
 # exchange (the wall distance over the ranks, k and omega's halos, the gathered fields).
-# usage: two_ranks_sst.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
+# With a fifth argument "as-is" the case's grid is taken as it is (the overset plate, whose
+# components' levels --set cannot reach; there the job also cuts the blocks for the ranks and
+# turbulence meets the overset coupling across them).
+# usage: two_ranks_sst.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER [as-is]
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
-common=(--overwrite --set grid.plate.level=3 --set flow.t_end=0.5 --set flow.steady_tolerance=0
+grid=(--set grid.plate.level=3)
+if [ "${5:-}" = as-is ]; then grid=(); fi
+common=(--overwrite "${grid[@]}" --set flow.t_end=0.5 --set flow.steady_tolerance=0
   --set flow.momentum_solver.rtol=1e-13 --set flow.pressure_solver.rtol=1e-13
   --set flow.pressure_solver.rtol_intermediate=0 --set flow.turbulence_solver.rtol=1e-13)
 "$carena" run "$case_file" -o "$out/one" "${common[@]}" > "$out.one.log" 2>&1

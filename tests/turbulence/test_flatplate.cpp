@@ -65,17 +65,19 @@ Cfl3d read_reference() {
 struct Plate {
   int level = 0;
   double cf = 0.0, cd = 0.0, cells = 0.0;
+  double orphans = 0.0;
   std::vector<double> x, cf_x;  ///< the Cf distribution along the plate
   fs::path output;
 };
 
-Plate run(int level) {
+Plate run(int level, const std::string& case_name = "flatplate_sst") {
   RunOptions o;
-  o.case_file = fs::path(CARENA_SOURCE_DIR) / "cases" / "flatplate_sst.toml";
-  o.output =
-      fs::path(CARENA_BINARY_DIR) / "test-output" / "flatplate" / ("level" + std::to_string(level));
+  o.case_file = fs::path(CARENA_SOURCE_DIR) / "cases" / (case_name + ".toml");
+  const bool single = case_name == "flatplate_sst";
+  o.output = fs::path(CARENA_BINARY_DIR) / "test-output" / "flatplate" /
+             (single ? "level" + std::to_string(level) : case_name);
   o.overwrite = true;
-  o.overrides = {"grid.plate.level=" + std::to_string(level)};
+  if (single) o.overrides = {"grid.plate.level=" + std::to_string(level)};
   const fs::path dir = run_case(o);
   std::ifstream in(dir / "summary.json");
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -83,6 +85,7 @@ Plate run(int level) {
   p.level = level;
   p.cf = testing::summary_value(json, "cf_at_x_0.97");
   p.cd = testing::summary_value(json, "last_Cx");
+  if (!single) p.orphans = testing::summary_value(json, "overset_orphans");
   p.output = dir;
   const int stride = 1 << level;
   p.cells = (224.0 + 48.0) / stride * 192.0 / stride;
@@ -154,12 +157,18 @@ void report(const std::string& intro, const std::vector<Plate>& runs, const Cfl3
   io::plot_png(dir / "flatplate_sst_cf.png", {cf, conv}, "Flat plate, SST");
 }
 
+/// Level 1 of the single grid, run once for the tests that need it.
+const Plate& medium_plate() {
+  static const Plate p = run(1);
+  return p;
+}
+
 TEST(FlatPlateSst, SkinFrictionAgainstCfl3dOnTheTmrGrids) {
   const Cfl3d ref = read_reference();
   ASSERT_EQ(ref.cf.size(), 5u) << "data/nasa_tmr_flatplate_sst.csv: five grids expected";
   const double cf_finest = ref.cf[0], cd_finest = ref.cd[0];
   if (!testing::full_validation()) {
-    const Plate medium = run(1);
+    const Plate& medium = medium_plate();
     EXPECT_NEAR(medium.cf, cf_finest, 0.02 * cf_finest);
     EXPECT_NEAR(medium.cd, cd_finest, 0.02 * cd_finest);
     report(
@@ -168,7 +177,7 @@ TEST(FlatPlateSst, SkinFrictionAgainstCfl3dOnTheTmrGrids) {
         {medium}, ref, "");
     return;
   }
-  const Plate fine = run(0), medium = run(1), coarse = run(2);
+  const Plate fine = run(0), medium = medium_plate(), coarse = run(2);
   EXPECT_NEAR(fine.cf, cf_finest, 0.02 * cf_finest);
   const auto u = analysis::grid_uncertainty(fine.cf, medium.cf, coarse.cf, 2.0, 2.0);
   EXPECT_EQ(u.convergence, analysis::GridConvergence::Monotonic)
@@ -193,6 +202,42 @@ TEST(FlatPlateSst, SkinFrictionAgainstCfl3dOnTheTmrGrids) {
       "Full form: cases/flatplate_sst.toml on levels 0, 1, 2 of its family (273 x 193, "
       "137 x 97, 69 x 49 points; y+ of the first point about 0.2, 0.4, 0.8 at x = 1).",
       {fine, medium, coarse}, ref, buf);
+}
+
+// SST on overset grids (cases/flatplate_sst_overset.toml): the wall-resolving plate grid, 0.06 m
+// high and ending in an overset boundary, inside a coarse grid of the whole domain that does not
+// resolve the wall. Near the wall the near grid has the single grid's level-1 points (the same
+// streamwise points and wall spacing; 73 points to 0.06 m where the single grid has 97 to 1 m),
+// and the fringe lies outside the boundary layer (3.5 thicknesses at the trailing edge), so
+// what the overset coupling may change is the outer flow alone: Cf(0.97), the drag and the Cf
+// distribution must be the single grid's to 0.2 %, a sixth of the 1.3 % that one grid level
+// changes Cf(0.97) by (measured 2026-12-18: +0.015 % and +0.018 %). No orphans.
+TEST(FlatPlateSst, OversetNearWallGridGivesTheSingleGridSkinFriction) {
+  const Plate& single = medium_plate();
+  const Plate overset = run(1, "flatplate_sst_overset");
+  EXPECT_EQ(overset.orphans, 0.0);
+  EXPECT_NEAR(overset.cf, single.cf, 2e-3 * single.cf);
+  EXPECT_NEAR(overset.cd, single.cd, 2e-3 * single.cd);
+  ASSERT_EQ(overset.x.size(), single.x.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < single.x.size(); ++i) {
+    EXPECT_NEAR(overset.x[i], single.x[i], 1e-12);
+    if (single.x[i] < 0.05) continue;  // the leading edge's singularity
+    worst = std::max(worst, std::abs(overset.cf_x[i] / single.cf_x[i] - 1.0));
+  }
+  EXPECT_LT(worst, 2e-3);
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "Overset (cases/flatplate_sst_overset.toml: the plate grid to 0.06 m inside a "
+                "coarse grid that does not resolve the wall) against the single grid, level 1: "
+                "Cf(0.97) %.5e against %.5e (%+.3f %%), Cd %.5e against %.5e (%+.3f %%), Cf "
+                "along the plate (x > 0.05) within %.3f %%; 0.2 %% allowed.\n",
+                overset.cf, single.cf, 100.0 * (overset.cf / single.cf - 1.0), overset.cd,
+                single.cd, 100.0 * (overset.cd / single.cd - 1.0), 100.0 * worst);
+  std::printf("%s", buf);
+  (void)testing::write_validation_section(
+      "turbulence_flatplate_overset",
+      std::string("### Flat plate, SST on overset grids\n\n") + buf);
 }
 
 }  // namespace
