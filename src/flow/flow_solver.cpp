@@ -115,15 +115,20 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
             "needs overset grids (blocks '" +
             block_name_ + "' have no overset patch)");
       }
+      // checked on the rank that holds the block, thrown on every rank (none waits)
+      std::string wrong;
       for (const BoundaryPoint& bp : bcs_.points()) {
         const auto kind = bcs_.conditions()[static_cast<std::size_t>(bp.condition)].kind;
-        if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall) {
-          throw Error(
-              "flow: a block that moves relative to the others may carry only walls and "
-              "overset boundaries; its patch '" +
-              bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch + "' is a " +
-              grid::to_string(kind));
+        if (moving_[bp.node] != 0 && kind != grid::BoundaryKind::Wall && wrong.empty()) {
+          wrong = "its patch '" + bcs_.conditions()[static_cast<std::size_t>(bp.condition)].patch +
+                  "' is a " + grid::to_string(kind);
         }
+      }
+      if (geo_.layout().max(wrong.empty() ? 0.0 : 1.0) > 0.0) {
+        throw Error(
+            "flow: a block that moves relative to the others may carry only walls and overset "
+            "boundaries" +
+            (wrong.empty() ? std::string(" (a block of another rank does not)") : "; " + wrong));
       }
       built_ = uncut;
       placed_ = uncut;
@@ -439,9 +444,11 @@ StepReport FlowSolver::step(double dt_limit) {
     if (!first) dt = std::min(dt, settings_.dt_growth * last_dt_);
   }
   // Land on the end without a sliver: the rest in one step when it is at most one step (to
-  // round-off), two equal steps when it is less than two. A rest equal to dt to round-off
-  // keeps dt itself, so that a run stopped at t_end and resumed steps as the uninterrupted run.
-  if (std::abs(dt_limit - dt) <= 1e-9 * dt) {
+  // round-off), two equal steps when it is less than two. A rest equal to dt to the round-off
+  // of t_end - t keeps dt itself, so that a run stopped at t_end and resumed steps as the
+  // uninterrupted run (the job's end test, t < t_end (1 - 1e-12), ends it there).
+  if (std::abs(dt_limit - dt) <=
+      64.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(time_) + dt, dt)) {
     // dt as it is
   } else if (dt_limit <= dt) {
     dt = dt_limit;

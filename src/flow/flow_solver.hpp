@@ -143,6 +143,19 @@ class FlowSolver {
   const OversetRows& overset() const { return overset_; }
   /// Points a moving body uncovered (holes that became receptors or active), over the run.
   long uncovered_points() const { return uncovered_; }
+  /// Whether blocks move relative to each other (the overset connectivity is assembled again
+  /// every step).
+  bool relative_motion() const { return !moving_.empty(); }
+  /// A field of another part (a turbulence quantity at one time level) that every re-assembly
+  /// carries onto the new fringes as it carries the velocity and the pressure: receptors from
+  /// their donors, holes set to `hole_value`, points uncovered at once from their neighbours.
+  /// The field must outlive the solver's steps.
+  void carry_on_reassembly(std::vector<double>* field, double hole_value) {
+    carried_.push_back({field, hole_value});
+  }
+  /// Called after every re-assembly, once the fields are carried (the part's matrix patterns and
+  /// its wall distance change with the connectivity and the positions).
+  void after_reassembly(std::function<void()> f) { after_reassembly_.push_back(std::move(f)); }
   /// Relative motion: steps whose connectivity came from the lagged assembly (foreseen) and
   /// steps assembled directly, over the run.
   long lagged_assemblies() const { return lagged_hits_; }
@@ -224,6 +237,12 @@ class FlowSolver {
   double lagged_time_ = 0.0;
   long lagged_hits_ = 0, direct_assemblies_ = 0;
   long uncovered_ = 0;  ///< points that were holes and are not (relative motion), all steps
+  struct Carried {
+    std::vector<double>* field = nullptr;
+    double hole_value = 0.0;
+  };
+  std::vector<Carried> carried_;
+  std::vector<std::function<void()>> after_reassembly_;
   BoundaryMap bcs_;
   FlowSettings settings_;
   MomentumAssembler momentum_;

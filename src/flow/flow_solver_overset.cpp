@@ -67,16 +67,22 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
     projection_->rebuild();
     for (auto& s : momentum_solvers_) s->reset();
+    for (const auto& f : after_reassembly_) f();
     return;
   }
   std::vector<std::vector<double>*> fields{&p_, &p_old_};
   for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
-  // Receptors (those a body uncovered among them) from their donors, at every time level kept;
-  // holes rest.
-  for (auto* f : fields) overset_.interpolate(*f, 0.0);
+  std::vector<double> hole_values(fields.size(), 0.0);
+  for (const Carried& c : carried_) {  // other parts' fields (turbulence quantities)
+    fields.push_back(c.field);
+    hole_values.push_back(c.hole_value);
+  }
   {
-    // A hole that became active at once (the body moved more than the fringe's depth in one
-    // step) takes the mean of its neighbours that were not holes.
+    // First a hole that became active at once (the body moved more than the fringe's depth in
+    // one step): the mean of its neighbours that were not holes, from their values before this
+    // assembly (a receptor's donors may be such points, so they are filled before the
+    // receptors are interpolated; found 2026-12-18 by k and omega of decaying turbulence, which
+    // took in holes' values through them).
     std::vector<char> fresh(lay.size(), 0);
     for (const auto q : uncovered) fresh[q] = 1;
     std::size_t owned = 0;
@@ -104,10 +110,15 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     }
     uncovered_ += std::lround(lay.sum(static_cast<double>(owned)));  // all ranks'
   }
-  // the receptors' and the filled points' copies (halos, shared interface points)
+  for (auto* f : fields) lay.exchange(*f);  // the filled points' copies, donors too
+  // Then the receptors (those a body uncovered among them) from their donors, at every time
+  // level kept; holes rest (the flow's fields at 0).
+  for (std::size_t f = 0; f < fields.size(); ++f) overset_.interpolate(*fields[f], hole_values[f]);
+  // the receptors' copies (halos, shared interface points)
   for (auto* f : fields) lay.exchange(*f);
   projection_->rebuild();
   for (auto& s : momentum_solvers_) s->reset();
+  for (const auto& f : after_reassembly_) f();
 }
 
 }  // namespace carena::flow

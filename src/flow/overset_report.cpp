@@ -20,12 +20,6 @@ void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec)
     spec.settings.overset.priority = gs.priority;
     spec.settings.overset.group = gs.group;
   }
-  if (has_overset_patches(grid) && spec.turbulence.model != "none" && !spec.moving_blocks.empty()) {
-    config.section("flow.turbulence")
-        .fail("model",
-              "turbulence models do not run on overset grids that move relative to each other "
-              "yet (the wall distance is computed once); [flow.motion] blocks moves some");
-  }
   for (const std::string& name : spec.moving_blocks) {
     int found = -1;
     for (std::size_t b = 0; b < grid.blocks.size(); ++b)

@@ -51,7 +51,7 @@ std::vector<overset::BlockView> overset_views(const grid::Grid& grid,
 OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
                          const overset::Connectivity& con,
                          const std::vector<grid::BlockOrigin>& origin)
-    : stored_(layout.size()), comm_(layout.comm()), ranks_(layout.ranks()) {
+    : stored_(layout.size()), comm_(layout.comm()), ranks_(layout.ranks()), layout_(&layout) {
   const std::size_t n = layout.size();
   role_.assign(n, 0);
   inner_.assign(n, 0);
@@ -303,8 +303,11 @@ void OversetRows::interpolate(std::vector<double>& phi, double hole_value) const
   // between them, each sweep taking the others' last values).
   double scale = 0.0;
   for (double v : phi) scale = std::max(scale, std::abs(v));
+  if (ranks_ > 1) MPI_Allreduce(MPI_IN_PLACE, &scale, 1, MPI_DOUBLE, MPI_MAX, comm_);
   std::vector<double> far;
   for (int sweep = 0; sweep < (chained_ ? 50 : 1); ++sweep) {
+    // a donor may be a copy (a shared plane of a cut block) of a receptor updated last sweep
+    if (sweep > 0 && layout_ != nullptr) layout_->exchange(phi);
     fetch(phi, far);
     double change = 0.0;
     for (const Row& r : rows_) {

@@ -105,6 +105,7 @@ class OversetRows {
   std::size_t stored_ = 0;
   MPI_Comm comm_ = MPI_COMM_SELF;
   int ranks_ = 1;
+  const Layout* layout_ = nullptr;  ///< the solver's, which outlives these rows
   /// The remote donors: what each rank sends and receives (MPI_Alltoallv), slots rank by rank.
   struct Remote {
     std::vector<long> unknown;  ///< per slot

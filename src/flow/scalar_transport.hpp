@@ -76,6 +76,8 @@ class ScalarTransport {
   const std::vector<double>& value() const { return phi_; }
   /// phi^n, the last time level (a checkpoint's; advance() makes phi^(n-1) from it).
   std::vector<double>& previous() { return phi_old_; }
+  /// Drops the matrix pattern (overset rows that changed with a moving body).
+  void reset_solver() { solver_.reset(); }
   const std::vector<double>& previous() const { return phi_old_; }
 
  private:

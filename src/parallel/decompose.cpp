@@ -109,15 +109,33 @@ std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks
     const auto p = pieces();
     if (p.size() >= static_cast<std::size_t>(ranks) && scheduled_imbalance(p, ranks) <= target)
       break;
-    std::size_t largest = 0;
-    for (std::size_t b = 1; b < nb; ++b) {
-      if (static_cast<double>(grid.blocks[b].size()) / count[b] >
-          static_cast<double>(grid.blocks[largest].size()) / count[largest])
-        largest = b;
+    // the block with the largest pieces among those that can be cut further
+    const auto piece = [&](std::size_t b) {
+      return static_cast<double>(grid.blocks[b].size()) / count[b];
+    };
+    const auto cuttable = [&](std::size_t b) {
+      const int d = direction[b];
+      return d >= 0 && (grid.blocks[b].dim(d) - 1) / (count[b] + 1) >= 2;
+    };
+    // a piece that cannot be cut and alone exceeds a rank's share sets the balance: no cut of
+    // the others lowers it
+    double total = 0.0, top = 0.0;
+    bool top_cuttable = false;
+    for (std::size_t b = 0; b < nb; ++b) {
+      total += static_cast<double>(grid.blocks[b].size());
+      if (piece(b) > top) {
+        top = piece(b);
+        top_cuttable = cuttable(b);
+      }
     }
-    const int d = direction[largest];
-    if (d < 0 || (grid.blocks[largest].dim(d) - 1) / (count[largest] + 1) < 2) break;
-    ++count[largest];
+    if (!top_cuttable && top >= total / ranks) break;
+    long largest = -1;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (cuttable(b) && (largest < 0 || piece(b) > piece(static_cast<std::size_t>(largest))))
+        largest = static_cast<long>(b);
+    }
+    if (largest < 0) break;
+    ++count[static_cast<std::size_t>(largest)];
   }
   for (std::size_t b = 0; b < nb; ++b) {
     if (direction[b] >= 0) parts[b][static_cast<std::size_t>(direction[b])] = count[b];

@@ -104,6 +104,20 @@ SstModel::SstModel(flow::FlowSolver& flow, SstSettings settings)
   set([this](const Eigen::Vector3d&, double) { return k_inf_; },
       [this](const Eigen::Vector3d&, double) { return w_inf_; });
   flow_.stages().add("turbulence", [this] { solve(); });
+  if (flow_.relative_motion()) {
+    // Bodies moving relative to each other: k and omega carried onto every new connectivity
+    // (the time levels BDF2 keeps), new patterns, the distance to the moved walls.
+    flow_.carry_on_reassembly(&k_->value(), 0.0);
+    flow_.carry_on_reassembly(&k_->previous(), 0.0);
+    flow_.carry_on_reassembly(&w_->value(), w_inf_);
+    flow_.carry_on_reassembly(&w_->previous(), w_inf_);
+    flow_.after_reassembly([this] {
+      k_->reset_solver();
+      w_->reset_solver();
+      distance_.update();
+      update_wall_omega();
+    });
+  }
 }
 
 void SstModel::update_wall_omega() {

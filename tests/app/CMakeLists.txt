@@ -27,13 +27,6 @@ add_test(NAME cli.unknown_job COMMAND carena check ${_cases}/unknown_job.toml)
 set_tests_properties(cli.unknown_job PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "unknown_job.toml:3: key 'case.job': unknown job 'manouver'")
 
-# Turbulence on overset grids that move relative to each other: refused, naming the key.
-add_test(NAME cli.check_turbulence_on_moving_overset
-  COMMAND carena check ${PROJECT_SOURCE_DIR}/tests/flow/cases/restart_overset_towed.toml
-    --set flow.turbulence.model=sst --set "flow.turbulence.freestream_velocity=[1.0, 0.0, 0.0]")
-set_tests_properties(cli.check_turbulence_on_moving_overset PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "key 'flow.turbulence.model': turbulence models do not run on overset grids that move")
-
 add_test(NAME docs.case_reference_is_current
   COMMAND ${CMAKE_COMMAND} -DCARENA=$<TARGET_FILE:carena>
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case-reference.md

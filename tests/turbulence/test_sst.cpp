@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../flow/overset_grids.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
 #include "log_layer.hpp"
@@ -151,6 +152,82 @@ TEST(SstModel, DecayingTurbulenceFollowsTheExactSolution) {
                 err[g - 1], err[g], order);
     EXPECT_GE(order, 1.9);
   }
+}
+
+// The same decaying turbulence with a warped, rotated box grid moving through the periodic box
+// (overset, assembled again every step, 2.2 background cells a step): k and omega stay uniform
+// only if every re-assembly carries them onto the new receptors and the points the box
+// uncovers (without omega's current level, the iterate its destruction is linearized at, they
+// were 0.3 % and 23 % off), and holes keep omega finite. The points uncovered here pass through
+// the fringe before they turn active; the older time level matters only for holes that turn
+// active at once, which the same code (FlowSolver::reassemble) handles for the velocity in
+// OversetFlow.CylinderGridMovingThroughTheBackgroundUncoversPoints.
+TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
+  const double k0 = 1e-2, w0 = 5.0;
+  const auto periodic_box = [] {
+    grid::Block b("box", 33, 33, 33);
+    for (int k = 0; k < 33; ++k)
+      for (int j = 0; j < 33; ++j)
+        for (int i = 0; i < 33; ++i) b.set_point(i, j, k, Eigen::Vector3d(i, j, k) * 0.25);
+    for (int f = 0; f < 6; ++f)
+      b.set_face(static_cast<grid::Face>(f), grid::BoundaryKind::Periodic);
+    return b;
+  };
+  const auto run = [&](bool overset, long* uncovered) {
+    grid::Grid g;
+    g.blocks.push_back(periodic_box());
+    flow::FlowSettings fs;
+    fs.nu = 1e-5;
+    fs.dt = 0.05;
+    fs.max_outer = 4;
+    if (overset) {
+      g.blocks.push_back(flow::test::rotated_box("inner", 33, 3.2, {3.0, 4.0, 4.0}));
+      fs.overset.priority = {0, 1};
+      fs.motion.velocity = {11.0, 0.0, 0.0};
+      fs.moving_blocks = {1};
+    }
+    auto flow = std::make_unique<flow::FlowSolver>(g, std::vector<flow::BoundaryCondition>{}, fs);
+    flow->set_initial({}, {}, 0.0);
+    SstSettings ss;
+    ss.solver.rtol = 1e-13;
+    auto sst = std::make_unique<SstModel>(*flow, ss);
+    sst->set([k0](const Eigen::Vector3d&, double) { return k0; },
+             [w0](const Eigen::Vector3d&, double) { return w0; });
+    for (int step = 0; step < 3; ++step) flow->step();
+    if (uncovered != nullptr) *uncovered = flow->uncovered_points();
+    return std::make_pair(std::move(flow), std::move(sst));
+  };
+  const auto [one_flow, one] = run(false, nullptr);
+  long uncovered = 0;
+  const auto [flow, sst] = run(true, &uncovered);
+  const double k_one = one->k()[0], w_one = one->omega()[0];
+  EXPECT_LT(k_one, 0.98 * k0);  // it decayed
+  EXPECT_GT(uncovered, 0);      // 0.55 m a step: holes turn active at once
+  // Uniform to round-off within the overset run (against its first active point); against the
+  // one-grid run to what the outer iterations leave (the two runs may stop after different
+  // counts, and omega's destruction is linearized at the iterate: measured 4.3e-7).
+  std::size_t first = 0;
+  while (flow->overset().role(first) != flow::OversetRole::Active) ++first;
+  const double k_ref = sst->k()[first], w_ref = sst->omega()[first];
+  EXPECT_NEAR(k_ref / k_one, 1.0, 1e-5);
+  EXPECT_NEAR(w_ref / w_one, 1.0, 1e-5);
+  double dk = 0.0, dw = 0.0;
+  std::size_t holes = 0;
+  for (std::size_t q = 0; q < flow->layout().size(); ++q) {
+    if (flow->overset().role(q) == flow::OversetRole::Hole) {
+      ++holes;
+      EXPECT_EQ(sst->k()[q], 0.0);
+      EXPECT_EQ(sst->omega()[q], sst->freestream_omega());
+      continue;
+    }
+    dk = std::max(dk, std::abs(sst->k()[q] / k_ref - 1.0));
+    dw = std::max(dw, std::abs(sst->omega()[q] / w_ref - 1.0));
+  }
+  EXPECT_GT(holes, 0u);
+  EXPECT_LT(dk, 1e-11);
+  EXPECT_LT(dw, 1e-11);
+  std::printf("moving overset box: %ld uncovered points, k and omega uniform to %.1e and %.1e\n",
+              uncovered, dk, dw);
 }
 
 }  // namespace
