@@ -8,8 +8,8 @@
 // quads and all ranks query the union, so a wall on another rank counts. One-cell-thick 2D
 // grids (a flat direction) take their quads across one period, so the wall is a strip and the
 // distance is the 2D one; a wall quad across a periodic seam takes the period's translation.
-// update() recomputes the distances from the current positions; nothing calls it yet, since no
-// run moves walls relative to the points (overset bodies will).
+// update() recomputes the distances from the current positions: the SST model calls it after
+// every overset re-assembly when bodies move relative to each other.
 #pragma once
 
 #include <Eigen/Core>

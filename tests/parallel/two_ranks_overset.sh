@@ -7,7 +7,7 @@
 # same overset counts. Tight tolerances for every linear system, so that what is compared is the
 # coupling across ranks, not two solver stopping points. Then a 2-rank run stopped at t = 0.15
 # (checkpoints of each rank's blocks) and resumed with --resume to t = 0.3 must reproduce the
-# uninterrupted 2-rank run's forces to the last digit written.
+# uninterrupted 2-rank run's forces to the last digit written. And 1 rank against 2 with SST.
 # usage: two_ranks_overset.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
@@ -18,6 +18,13 @@ common=(--overwrite --set flow.t_end=0.3 --set flow.max_outer=6 --set flow.outer
 "$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/two" "${common[@]}" \
   > "$out.two.log" 2>&1
 grep -q "overset blocks cut for 2 ranks" "$out.two.log"
+# the same with SST (k and omega carried onto every new connectivity, the wall distance to the
+# moved body recomputed each step), t = 0.1
+sst=(--set flow.t_end=0.1 --set flow.turbulence.model=sst --set flow.nu=1e-4
+  --set "flow.turbulence.freestream_velocity=[1.0, 0.0, 0.0]" --set flow.turbulence_solver.rtol=1e-13)
+"$carena" run "$case_file" -o "$out/sst_one" "${common[@]}" "${sst[@]}" > "$out.sst_one.log" 2>&1
+"$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/sst_two" "${common[@]}" \
+  "${sst[@]}" > "$out.sst_two.log" 2>&1
 # the resumed run with the case's own tolerances (as the one-process restart test: with the
 # tight ones above, quantities at round-off level, the side force of this symmetric flow,
 # differ in their last digits after a restart on one process too)
@@ -40,17 +47,23 @@ def forces(folder):
     return rows[0], [[float(v) for v in r] for r in rows[1:]]
 def value(folder, key):
     return json.load(open(f"{folder}/summary.json"))["results"][key]["value"]
-head, a = forces(one)
-_, b = forces(two)
-assert len(a) == len(b) and len(a) >= 30, f"{len(a)} and {len(b)} force rows"
-# each column against the largest value of its unit ([N], [N m], [-]): the side force and
-# the moments about x and z are round-off by symmetry here, so the drag is their scale
-unit = [h[h.find("["):] for h in head]
-worst = 0.0
-for c in range(2, len(head)):
-    scale = max(abs(r[k]) for r in a for k in range(2, len(head)) if unit[k] == unit[c])
-    worst = max(worst, max(abs(x[c] - y[c]) for x, y in zip(a, b)) / scale)
+def difference(one, two, rows):
+    head, a = forces(one)
+    _, b = forces(two)
+    assert len(a) == len(b) and len(a) >= rows, f"{len(a)} and {len(b)} force rows"
+    # each column against the largest value of its unit ([N], [N m], [-]): the side force and
+    # the moments about x and z are round-off by symmetry here, so the drag is their scale
+    unit = [h[h.find("["):] for h in head]
+    worst = 0.0
+    for c in range(2, len(head)):
+        scale = max(abs(r[k]) for r in a for k in range(2, len(head)) if unit[k] == unit[c])
+        worst = max(worst, max(abs(x[c] - y[c]) for x, y in zip(a, b)) / scale)
+    return worst
+worst = difference(one, two, 30)
 print(f"1 rank against 2: forces differ by {worst:.3e} of their largest value at most")
+worst_sst = difference(one + "/../sst_one", two + "/../sst_two", 10)
+print(f"the same with SST: {worst_sst:.3e}")
+assert worst_sst <= 1e-8, "the ranks change the SST answer"
 assert value(two, "ranks") == 2, "not on 2 ranks"
 for key in ("steps", "overset_receptors", "overset_holes", "overset_orphans",
             "overset_uncovered_points"):
