@@ -56,6 +56,8 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     lagged_time_ = *next_time;
     lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
   }
+  std::optional<Timers::Scope> rows_timer;
+  rows_timer.emplace(timers_, "overset assembly: of it, interpolation rows");
   OversetRows next(placed_, geo_.layout(), connectivity_, origin_);
   const Layout& lay = geo_.layout();
   std::vector<std::size_t> uncovered;
@@ -64,12 +66,15 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
       uncovered.push_back(q);
   }
   overset_ = std::move(next);
+  rows_timer.reset();
   if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
     projection_->rebuild();
     for (auto& s : momentum_solvers_) s->reset();
     for (const auto& f : after_reassembly_) f();
     return;
   }
+  std::optional<Timers::Scope> fields_timer;
+  fields_timer.emplace(timers_, "overset assembly: of it, fields carried");
   std::vector<std::vector<double>*> fields{&p_, &p_old_};
   for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
   std::vector<double> hole_values(fields.size(), 0.0);
@@ -116,6 +121,8 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   for (std::size_t f = 0; f < fields.size(); ++f) overset_.interpolate(*fields[f], hole_values[f]);
   // the receptors' copies (halos, shared interface points)
   for (auto* f : fields) lay.exchange(*f);
+  fields_timer.reset();
+  auto timed = timers_.scope("overset assembly: of it, pressure matrix and new patterns");
   projection_->rebuild();
   for (auto& s : momentum_solvers_) s->reset();
   for (const auto& f : after_reassembly_) f();
