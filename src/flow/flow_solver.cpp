@@ -443,15 +443,15 @@ StepReport FlowSolver::step(double dt_limit) {
     if (speed > 0.0) dt = std::min(dt, settings_.cfl / speed);
     if (!first) dt = std::min(dt, settings_.dt_growth * last_dt_);
   }
-  // Land on the end without a sliver: the rest in one step when it is at most one step (to
-  // round-off), two equal steps when it is less than two. A rest equal to dt to the round-off
-  // of t_end - t keeps dt itself, so that a run stopped at t_end and resumed steps as the
-  // uninterrupted run (the job's end test, t < t_end (1 - 1e-12), ends it there).
-  if (std::abs(dt_limit - dt) <=
-      64.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(time_) + dt, dt)) {
-    // dt as it is
-  } else if (dt_limit <= dt) {
-    dt = dt_limit;
+  // Land on the end without a sliver: the rest in one step when it is at most one step (to the
+  // round-off that adding up the steps leaves, 1e-10 of the end time), two equal steps when it
+  // is less than two. A rest equal to dt to round-off (1e-12 of the end time, the end test of
+  // a run) keeps dt itself, so that a run stopped at t_end and resumed steps as the
+  // uninterrupted run (found 2026-12-18; an older rule also split the last step in two where
+  // the sum of the steps had drifted past dt).
+  const double rest = dt_limit - dt, end = time_ + dt_limit;
+  if (rest <= std::max(1e-9 * dt, 1e-10 * end)) {
+    if (std::abs(rest) > 1e-12 * end) dt = dt_limit;
   } else if (dt_limit < 2.0 * dt) {
     dt = 0.5 * dt_limit;
   }

@@ -143,6 +143,9 @@ class FlowSolver {
   const OversetRows& overset() const { return overset_; }
   /// Points a moving body uncovered (holes that became receptors or active), over the run.
   long uncovered_points() const { return uncovered_; }
+  /// Of them, the holes that turned active at once (the body moved more than the fringe's depth
+  /// in one step), filled from their neighbours.
+  long uncovered_at_once() const { return uncovered_at_once_; }
   /// Whether blocks move relative to each other (the overset connectivity is assembled again
   /// every step).
   bool relative_motion() const { return !moving_.empty(); }
@@ -237,6 +240,7 @@ class FlowSolver {
   double lagged_time_ = 0.0;
   long lagged_hits_ = 0, direct_assemblies_ = 0;
   long uncovered_ = 0;  ///< points that were holes and are not (relative motion), all steps
+  long uncovered_at_once_ = 0;
   struct Carried {
     std::vector<double>* field = nullptr;
     double hole_value = 0.0;

@@ -90,11 +90,12 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     // took in holes' values through them).
     std::vector<char> fresh(lay.size(), 0);
     for (const auto q : uncovered) fresh[q] = 1;
-    std::size_t owned = 0;
+    std::size_t owned = 0, at_once = 0;
     for (const auto q : uncovered) {
       if (!lay.owned(q)) continue;  // a copy: its owner's value comes by the exchange
       ++owned;
       if (overset_.role(q) != OversetRole::Active) continue;
+      ++at_once;
       const Ijk p = lay.ijk(q);
       for (auto* f : fields) {
         double sum = 0.0;
@@ -114,6 +115,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
       }
     }
     uncovered_ += std::lround(lay.sum(static_cast<double>(owned)));  // all ranks'
+    uncovered_at_once_ += std::lround(lay.sum(static_cast<double>(at_once)));
   }
   for (auto* f : fields) lay.exchange(*f);  // the filled points' copies, donors too
   // Then the receptors (those a body uncovered among them) from their donors, at every time
@@ -122,9 +124,12 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   // the receptors' copies (halos, shared interface points)
   for (auto* f : fields) lay.exchange(*f);
   fields_timer.reset();
-  auto timed = timers_.scope("overset assembly: of it, pressure matrix and new patterns");
-  projection_->rebuild();
-  for (auto& s : momentum_solvers_) s->reset();
+  {
+    auto timed = timers_.scope("overset assembly: of it, pressure matrix and new patterns");
+    projection_->rebuild();
+    for (auto& s : momentum_solvers_) s->reset();
+  }
+  auto timed = timers_.scope("overset assembly: of it, other parts (turbulence, wall distance)");
   for (const auto& f : after_reassembly_) f();
 }
 

@@ -314,8 +314,8 @@ void OversetRows::interpolate(std::vector<double>& phi, double hole_value) const
       double v = 0.0;
       for (std::size_t k = 0; k < r.donors.size(); ++k)
         v += r.weights[k] * value(phi, far, r.donors[k]);
-      if (r.donors.empty()) {  // an orphan without active neighbours: 0, as its matrix row
-        phi[r.point] = 0.0;
+      if (r.donors.empty()) {  // an orphan without active neighbours: as a hole
+        if (!std::isnan(hole_value)) phi[r.point] = hole_value;
         continue;
       }
       change = std::max(change, std::abs(v - phi[r.point]));

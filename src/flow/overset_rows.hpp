@@ -65,6 +65,12 @@ class OversetRows {
   }
   /// Whether q's row is an interpolation or a frozen value rather than its equation.
   bool replaced(std::size_t q) const { return !role_.empty() && role_[q] != 0; }
+  /// A hole, or an orphan without active neighbours: its row holds it at a given value.
+  bool frozen(std::size_t q) const {
+    if (role_.empty() || role_[q] == 0) return false;
+    const long r = row_of_[q];
+    return r < 0 || rows_[static_cast<std::size_t>(r)].donors.empty();
+  }
   /// A receptor of an inner fringe (around a hole or a better grid's region), whose faces with
   /// active points close the grid's active region on the inside.
   bool inner(std::size_t q) const { return !inner_.empty() && inner_[q] != 0; }

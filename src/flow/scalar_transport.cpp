@@ -74,8 +74,9 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;  // a copy: its owner's row
     a.begin_row(q);
-    if (bcs_.replaced(q)) {  // an overset interpolation (rhs 0) or a hole (phi = 0)
+    if (bcs_.replaced(q)) {  // an overset interpolation (rhs 0) or a hole (phi = its value)
       bcs_.overset()->add_row(q, a);
+      if (bcs_.overset()->frozen(q)) rhs[q] = hole_value_;
       continue;
     }
     const long b = bcs_.point_of(q);

@@ -78,6 +78,8 @@ class ScalarTransport {
   std::vector<double>& previous() { return phi_old_; }
   /// Drops the matrix pattern (overset rows that changed with a moving body).
   void reset_solver() { solver_.reset(); }
+  /// The value the rows of overset holes (and of orphans without a donor) hold (default 0).
+  void set_hole_value(double v) { hole_value_ = v; }
   const std::vector<double>& previous() const { return phi_old_; }
 
  private:
@@ -93,6 +95,7 @@ class ScalarTransport {
   std::vector<double> phi_, phi_old_, phi_old2_;
   SparseRows rows_;
   LinearSolver solver_;
+  double hole_value_ = 0.0;
   double start_residual_ = 0.0, rhs_norm_ = 0.0;
 };
 

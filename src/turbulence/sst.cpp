@@ -100,6 +100,8 @@ SstModel::SstModel(flow::FlowSolver& flow, SstSettings settings)
                                                settings_.solver);
   w_ = std::make_unique<flow::ScalarTransport>("omega", flow_.geometry(), flow_.boundaries(), wb,
                                                settings_.solver);
+  // Overset holes: no turbulence, and an omega that keeps the closure finite
+  w_->set_hole_value(w_inf_);
   for (auto* v : {&nu_t_, &f1_, &gamma_k_, &gamma_w_, &pk_, &dk_, &pw_, &dw_}) v->assign(n, 0.0);
   set([this](const Eigen::Vector3d&, double) { return k_inf_; },
       [this](const Eigen::Vector3d&, double) { return w_inf_; });
@@ -116,6 +118,9 @@ SstModel::SstModel(flow::FlowSolver& flow, SstSettings settings)
       w_->reset_solver();
       distance_.update();
       update_wall_omega();
+      // the eddy viscosity of the new receptors for the step's first momentum solve
+      evaluate();
+      flow_.set_eddy_viscosity(nu_t_);
     });
   }
 }
@@ -206,11 +211,16 @@ void SstModel::evaluate() {
     pw_[q] = t.w_production;
     dw_[q] = t.w_destruction;
   }
-  // Overset grids: the receptors' eddy viscosity from their donors (their own velocity
-  // gradients reach across the fringe into holes), none in holes.
+  // Overset grids: the receptors' eddy viscosity and the diffusivities of k and omega from
+  // their donors (their own velocity gradients reach across the fringe into holes), none in
+  // holes.
   if (const flow::OversetRows* overset = flow_.boundaries().overset(); overset && overset->any()) {
-    lay.exchange(nu_t_);  // the donors' copies
+    for (auto* f : {&nu_t_, &gamma_k_, &gamma_w_}) lay.exchange(*f);  // the donors' copies
     overset->interpolate(nu_t_, 0.0);
+    overset->interpolate(gamma_k_, nu);
+    overset->interpolate(gamma_w_, nu);
+    lay.exchange(gamma_k_);
+    lay.exchange(gamma_w_);
   }
   lay.exchange(nu_t_);
 }
@@ -268,11 +278,11 @@ void SstModel::solve() {
       clipped[q] = 1;
     }
   }
-  // Overset holes: no turbulence, and an omega that keeps the closure finite (their rows set
-  // both to 0; not clipping)
+  // Overset holes (and orphans without a donor) hold k = 0 and omega = its free-stream value by
+  // their rows; exactly so, and not counted as clipped.
   if (const flow::OversetRows* overset = flow_.boundaries().overset(); overset && overset->any()) {
     for (std::size_t q = 0; q < lay.size(); ++q) {
-      if (overset->role(q) != flow::OversetRole::Hole) continue;
+      if (!overset->frozen(q)) continue;
       k_->value()[q] = 0.0;
       w_->value()[q] = w_inf_;
       clipped[q] = 0;

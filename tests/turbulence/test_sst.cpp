@@ -155,13 +155,10 @@ TEST(SstModel, DecayingTurbulenceFollowsTheExactSolution) {
 }
 
 // The same decaying turbulence with a warped, rotated box grid moving through the periodic box
-// (overset, assembled again every step, 2.2 background cells a step): k and omega stay uniform
-// only if every re-assembly carries them onto the new receptors and the points the box
-// uncovers (without omega's current level, the iterate its destruction is linearized at, they
-// were 0.3 % and 23 % off), and holes keep omega finite. The points uncovered here pass through
-// the fringe before they turn active; the older time level matters only for holes that turn
-// active at once, which the same code (FlowSolver::reassemble) handles for the velocity in
-// OversetFlow.CylinderGridMovingThroughTheBackgroundUncoversPoints.
+// (overset, assembled again every step, 4.4 background cells a step, so that holes turn active
+// at once): k and omega stay uniform only if every re-assembly carries both time levels BDF2
+// keeps onto the new receptors and onto those points, and holes keep omega finite. Every point
+// that is not a hole must hold one value to round-off.
 TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
   const double k0 = 1e-2, w0 = 5.0;
   const auto periodic_box = [] {
@@ -181,9 +178,9 @@ TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
     fs.dt = 0.05;
     fs.max_outer = 4;
     if (overset) {
-      g.blocks.push_back(flow::test::rotated_box("inner", 33, 3.2, {3.0, 4.0, 4.0}));
+      g.blocks.push_back(flow::test::rotated_box("inner", 33, 3.2, {2.9, 4.0, 4.0}));
       fs.overset.priority = {0, 1};
-      fs.motion.velocity = {11.0, 0.0, 0.0};
+      fs.motion.velocity = {22.0, 0.0, 0.0};
       fs.moving_blocks = {1};
     }
     auto flow = std::make_unique<flow::FlowSolver>(g, std::vector<flow::BoundaryCondition>{}, fs);
@@ -193,8 +190,8 @@ TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
     auto sst = std::make_unique<SstModel>(*flow, ss);
     sst->set([k0](const Eigen::Vector3d&, double) { return k0; },
              [w0](const Eigen::Vector3d&, double) { return w0; });
-    for (int step = 0; step < 3; ++step) flow->step();
-    if (uncovered != nullptr) *uncovered = flow->uncovered_points();
+    for (int step = 0; step < 2; ++step) flow->step();
+    if (uncovered != nullptr) *uncovered = flow->uncovered_at_once();
     return std::make_pair(std::move(flow), std::move(sst));
   };
   const auto [one_flow, one] = run(false, nullptr);
@@ -202,7 +199,7 @@ TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
   const auto [flow, sst] = run(true, &uncovered);
   const double k_one = one->k()[0], w_one = one->omega()[0];
   EXPECT_LT(k_one, 0.98 * k0);  // it decayed
-  EXPECT_GT(uncovered, 0);      // 0.55 m a step: holes turn active at once
+  EXPECT_GT(uncovered, 0);      // 1.1 m a step: holes turn active at once
   // Uniform to round-off within the overset run (against its first active point); against the
   // one-grid run to what the outer iterations leave (the two runs may stop after different
   // counts, and omega's destruction is linearized at the iterate: measured 4.3e-7).
@@ -226,8 +223,9 @@ TEST(SstModel, DecayingTurbulenceStaysUniformAroundAMovingOversetGrid) {
   EXPECT_GT(holes, 0u);
   EXPECT_LT(dk, 1e-11);
   EXPECT_LT(dw, 1e-11);
-  std::printf("moving overset box: %ld uncovered points, k and omega uniform to %.1e and %.1e\n",
-              uncovered, dk, dw);
+  std::printf(
+      "moving overset box: %ld holes turned active at once, k and omega uniform to %.1e and %.1e\n",
+      uncovered, dk, dw);
 }
 
 }  // namespace
