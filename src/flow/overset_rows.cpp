@@ -249,7 +249,7 @@ OversetRows::OversetRows(const grid::Grid& grid, const Layout& layout,
       }
       m.send.push_back(static_cast<std::size_t>(q));
       answer[k / kAsk * 2] = layout.unknown(static_cast<std::size_t>(q));
-      answer[k / kAsk * 2 + 1] = role_[static_cast<std::size_t>(q)];
+      answer[k / kAsk * 2 + 1] = static_cast<unsigned char>(role_[static_cast<std::size_t>(q)]);
     }
     std::vector<long> back(out.size() / kAsk * 2);
     MPI_Alltoallv(answer.data(), ra.data(), rad.data(), MPI_LONG, back.data(), ca.data(),

@@ -76,9 +76,10 @@ int cut_direction(const grid::Block& b) {
   int longest = -1;
   for (int d = 0; d < 3; ++d) {
     bool periodic = false;
-    for (const auto& p : b.patches())
+    for (const auto& p : b.patches()) {
       periodic =
           periodic || (p.kind == grid::BoundaryKind::Periodic && grid::face_direction(p.face) == d);
+    }
     if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
   }
   return longest;
