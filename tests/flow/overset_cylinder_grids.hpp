@@ -67,4 +67,27 @@ inline FlowSettings towed_settings(int max_outer) {
   return s;
 }
 
+/// The cylinder covered twice (WallLoadsCountABodyCoveredByTwoGridsOnce): cylinder_in_background
+/// and a second O-grid of 37 points around the same wall ("second wall", r 0.5 to 1.3), its
+/// conditions, and settings that rank the second above the first (priorities 0, 1, 2) in one
+/// group.
+struct CoveredTwice {
+  grid::Grid grid;
+  std::vector<BoundaryCondition> conditions;
+  FlowSettings settings;
+};
+inline CoveredTwice cylinder_covered_twice() {
+  CoveredTwice c;
+  c.grid = cylinder_in_background();
+  c.grid.blocks.push_back(
+      thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
+  c.conditions = cylinder_conditions();
+  c.conditions.push_back(c.conditions[0]);
+  c.conditions.back().patch = "second wall";
+  c.settings.nu = 0.01;
+  c.settings.overset.priority = {0, 1, 2};
+  c.settings.overset.group = {0, 1, 1};
+  return c;
+}
+
 }  // namespace carena::flow::test

@@ -271,17 +271,9 @@ TEST(OversetFlow, WallLoadsCountABodyCoveredByTwoGridsOnce) {
   // its volume) and area 36 (2 r sin(pi / 36)) span. What the covered wall adds to the area is
   // the facets' mismatch, below 0.2 % (the sagitta of the coarser facets); its points are holes
   // (p = 0), so it adds nothing to the force. Summed plainly the area would be twice as large.
-  grid::Grid g = cylinder_in_background();
-  g.blocks.push_back(
-      thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
-  std::vector<BoundaryCondition> conditions = cylinder_conditions();
-  conditions.push_back(conditions[0]);
-  conditions.back().patch = "second wall";
-  FlowSettings s;
-  s.nu = 0.01;
-  s.overset.priority = {0, 1, 2};
-  s.overset.group = {0, 1, 1};
-  FlowSolver solver(g, conditions, s);
+  const test::CoveredTwice c = test::cylinder_covered_twice();
+  const grid::Grid& g = c.grid;
+  FlowSolver solver(g, c.conditions, c.settings);
   solver.set_initial(
       {}, [](const Eigen::Vector3d& x, double) { return x.x(); }, 0.0);
   constexpr double kPi = std::numbers::pi;

@@ -298,18 +298,10 @@ TEST(MpiFlow, TowedCylinderWithTheBackgroundCutForTheRanksMatchesOneProcess) {
 // (test_overset_flow.cpp, WallLoadsCountABodyCoveredByTwoGridsOnce).
 TEST(MpiFlow, OverlappingWallsOnDifferentRanksCountOnce) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  grid::Grid g = test::cylinder_in_background();
-  g.blocks.push_back(
-      test::thin_ogrid("second", 0.5, 1.3, 37, 13, 1.1, grid::BoundaryKind::Wall, "second wall"));
-  std::vector<BoundaryCondition> conditions = test::cylinder_conditions();
-  conditions.push_back(conditions[0]);
-  conditions.back().patch = "second wall";
-  FlowSettings s;
-  s.nu = 0.01;
-  s.overset.priority = {0, 1, 2};
-  s.overset.group = {0, 1, 1};
-  FlowSolver serial(g, conditions, s);
-  FlowSolver par(g, conditions, s, ranks_of({0, 1, 0}));
+  const test::CoveredTwice c = test::cylinder_covered_twice();
+  const grid::Grid& g = c.grid;
+  FlowSolver serial(g, c.conditions, c.settings);
+  FlowSolver par(g, c.conditions, c.settings, ranks_of({0, 1, 0}));
   const auto p = [](const Eigen::Vector3d& x, double) { return x.x() + 0.3 * x.y(); };
   serial.set_initial({}, p, 0.0);
   par.set_initial({}, p, 0.0);
