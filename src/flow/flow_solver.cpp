@@ -304,27 +304,21 @@ void FlowSolver::solve_momentum() {
   double residual = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
   if (variable_viscosity_) add_transposed_stress();
-  // The vector the rows multiply: over several ranks the overset rows' remote donors follow the
-  // stored points (collective).
-  const auto columns = [this](const std::vector<double>& v) -> const std::vector<double>& {
-    if (geo_.layout().ranks() == 1 || !overset_.any()) return v;
-    overset_.extend(v, extended_);
-    return extended_;
-  };
   for (int c = 0; c < 3; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     ComponentState s{&u_old_[uc], &u_old2_[uc], &p_,
                      variable_viscosity_ ? &stress_source_[uc] : &total_source_[uc]};
     const bool same_matrix = c > 0 && !has_symmetry_;
     momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
-    rows_.multiply(columns(u_[uc]), ax);
+    // over several ranks the overset rows' remote donors follow the stored points
+    rows_.multiply(overset_.columns_of(u_[uc], extended_), ax);
     for (std::size_t q = 0; q < rhs.size(); ++q) {
       residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
       scale += rhs[q] * rhs[q];
     }
     if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
       // the reference: the residual of the last step's velocity
-      rows_.multiply(columns(u_old_[uc]), ax);
+      rows_.multiply(overset_.columns_of(u_old_[uc], extended_), ax);
       for (std::size_t q = 0; q < rhs.size(); ++q) reference += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
     }
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];

@@ -88,6 +88,14 @@ class OversetRows {
   /// phi (one value per stored point) followed by the remote donors' values: the vector that
   /// the rows multiply. Collective over the layout's ranks.
   void extend(const std::vector<double>& phi, std::vector<double>& out) const;
+  /// The vector the rows multiply: phi itself on one rank (or without overset rows), else phi
+  /// extended into `buffer` (collective).
+  const std::vector<double>& columns_of(const std::vector<double>& phi,
+                                        std::vector<double>& buffer) const {
+    if (ranks_ == 1 || role_.empty()) return phi;
+    extend(phi, buffer);
+    return buffer;
+  }
   /// iblank per stored point: 1 active, 0 hole, -1 interpolated.
   int iblank(std::size_t q) const {
     return role_.empty() ? 1 : role_[q] == 0 ? 1 : role_[q] == 2 ? 0 : -1;

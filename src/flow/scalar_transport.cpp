@@ -126,13 +126,8 @@ LinearSolveResult ScalarTransport::solve(const ScalarStep& in) {
   }
   rows_.finish();
   std::vector<double> ax;
-  if (overset != nullptr && overset->any() && lay.ranks() > 1) {
-    std::vector<double> extended;  // other ranks' donors after the stored points
-    overset->extend(phi_, extended);
-    rows_.multiply(extended, ax);
-  } else {
-    rows_.multiply(phi_, ax);
-  }
+  std::vector<double> extended;  // other ranks' donors after the stored points
+  rows_.multiply(overset != nullptr ? overset->columns_of(phi_, extended) : phi_, ax);
   double r2 = 0.0, b2 = 0.0;
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q)) continue;
