@@ -225,6 +225,29 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
   petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
   petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  KSPGetConvergedReason(s.ksp, &reason);
+  KSPType type = nullptr;
+  petsc_check(KSPGetType(s.ksp, &type), "KSPGetType");
+  const std::string method = type ? type : "";
+  if ((reason == KSP_DIVERGED_BREAKDOWN || reason == KSP_DIVERGED_BREAKDOWN_BICG) &&
+      method == KSPBCGS) {
+    // BiCGStab breaks down where the shadow residual turns orthogonal to the new direction
+    // (seen on the first step of a wall set moving impulsively in a fluid at rest); GMRES,
+    // from the same initial guess, does not. The method is restored afterwards.
+    ++breakdowns_;
+    petsc_check(VecGetArray(s.x, &px), "VecGetArray");
+    for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
+    petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
+    petsc_check(KSPSetType(s.ksp, KSPGMRES), "KSPSetType");
+    petsc_check(KSPSetPCSide(s.ksp, PC_RIGHT), "KSPSetPCSide");
+    petsc_check(KSPSetNormType(s.ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
+    KSPGetConvergedReason(s.ksp, &reason);
+    petsc_check(KSPSetType(s.ksp, method.c_str()), "KSPSetType");
+    petsc_check(KSPSetPCSide(s.ksp, PC_RIGHT), "KSPSetPCSide");
+    petsc_check(KSPSetNormType(s.ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+  }
   LinearSolveResult r;
   PetscInt its = 0;
   KSPGetIterationNumber(s.ksp, &its);
@@ -232,8 +255,6 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   PetscReal norm = 0.0;
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);
-  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-  KSPGetConvergedReason(s.ksp, &reason);
   r.converged = reason > 0;
   if (reason < 0 && reason != KSP_DIVERGED_ITS) {
     throw NumericalError("linear solver '" + name_ + "' diverged (PETSc reason " +

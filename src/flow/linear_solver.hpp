@@ -61,6 +61,8 @@ class LinearSolver {
   LinearSolveResult solve(const std::vector<double>& b, std::vector<double>& x,
                           bool intermediate = false);
   const std::string& name() const { return name_; }
+  /// Solves that BiCGStab broke down in and GMRES took over (from the same initial guess).
+  long breakdowns() const { return breakdowns_; }
 
  private:
   struct Impl;
@@ -69,6 +71,7 @@ class LinearSolver {
   const Layout* layout_ = nullptr;
   const std::vector<long>* extra_ = nullptr;
   std::unique_ptr<Impl> impl_;
+  long breakdowns_ = 0;
 };
 
 }  // namespace carena::flow
