@@ -20,6 +20,11 @@ const bool declared = SchemaRegistry::instance().add(
                  .range(0.0, 1.0)));
 }  // namespace
 
+void Integrator::set_history(const std::vector<double>& history) {
+  if (!history.empty())
+    throw Error("this integrator keeps no history between steps; the checkpoint holds one");
+}
+
 void Integrator::initialize(MotionSystem& /*system*/, const std::vector<Vec6>& /*loads*/) {}
 
 void Integrator::predict(MotionSystem& /*system*/, double /*dt*/) {

@@ -45,6 +45,11 @@ class Integrator {
   /// largest change of a state component since the previous prediction or correction.
   virtual double correct(MotionSystem& system, const std::vector<Vec6>& loads);
 
+  /// What the next predict() and correct() depend on besides the system's states (the
+  /// derivatives kept, the state at the step's start, the last loads), flat, for checkpoints;
+  /// set_history() restores it. Empty for a method that keeps nothing between steps.
+  virtual std::vector<double> history() const { return {}; }
+  virtual void set_history(const std::vector<double>& history);
   /// One whole step of size dt, evaluating loads through `loads` as often as the method needs.
   virtual void step(MotionSystem& system, double dt, const LoadFunction& loads) = 0;
 };

@@ -73,4 +73,49 @@ void Pc3Integrator::step(MotionSystem& system, double dt, const LoadFunction& lo
   }
 }
 
+std::vector<double> Pc3Integrator::history() const {
+  std::vector<double> h{initialized_ ? 1.0 : 0.0, dt_, t_n_,
+                        static_cast<double>(last_loads_.size()),
+                        static_cast<double>(history_.size())};
+  const auto append = [&h](const Eigen::VectorXd& v) {
+    h.push_back(static_cast<double>(v.size()));
+    h.insert(h.end(), v.data(), v.data() + v.size());
+  };
+  append(y_n_);
+  for (const Eigen::VectorXd& f : history_) append(f);
+  for (const Vec6& l : last_loads_) h.insert(h.end(), l.data(), l.data() + 6);
+  return h;
+}
+
+void Pc3Integrator::set_history(const std::vector<double>& h) {
+  const auto bad = [] {
+    return Error("pc3 integrator: the checkpoint's integrator history is malformed");
+  };
+  std::size_t at = 0;
+  const auto next = [&]() {
+    if (at >= h.size()) throw bad();
+    return h[at++];
+  };
+  const auto vector = [&]() {
+    const double n = next();
+    if (!(n >= 0.0) || n > static_cast<double>(h.size())) throw bad();
+    Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = next();
+    return v;
+  };
+  initialized_ = next() != 0.0;
+  dt_ = next();
+  t_n_ = next();
+  const double bodies = next(), kept = next();
+  if (!(bodies >= 0.0 && bodies < 1e6) || !(kept >= 0.0 && kept <= 3.0)) throw bad();
+  y_n_ = vector();
+  history_.clear();
+  for (int k = 0; k < static_cast<int>(kept); ++k) history_.push_back(vector());
+  last_loads_.assign(static_cast<std::size_t>(bodies), Vec6::Zero());
+  for (Vec6& l : last_loads_) {
+    for (int i = 0; i < 6; ++i) l[i] = next();
+  }
+  if (at != h.size()) throw bad();
+}
+
 }  // namespace carena::motion

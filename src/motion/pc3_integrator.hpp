@@ -24,6 +24,9 @@ class Pc3Integrator : public Integrator {
   void predict(MotionSystem& system, double dt) override;
   double correct(MotionSystem& system, const std::vector<Vec6>& loads) override;
   void step(MotionSystem& system, double dt, const LoadFunction& loads) override;
+  /// [initialized, dt, t_n, bodies, derivatives kept, y_n, derivatives (newest first), loads]
+  std::vector<double> history() const override;
+  void set_history(const std::vector<double>& history) override;
 
  private:
   int max_corrections_;

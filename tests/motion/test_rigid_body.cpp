@@ -149,6 +149,58 @@ TEST(Integrators, Pc3PredictCorrectApi) {
   EXPECT_THROW(rk4.predict(sys, dt), Error);
 }
 
+// A checkpoint of the pc3 (its history() with the states) continues bit for bit: the same
+// predictions and corrections as the run that never stopped, and a malformed history is an
+// error rather than a silent restart.
+TEST(Integrators, Pc3HistoryRestoresTheRunBitForBit) {
+  const double k = 4.0, dt = 0.01;
+  auto force = [&](const BodyState& s) {
+    Vec6 f = Vec6::Zero();
+    f(kSurge) = -k * s.eta(kSurge) - 0.3 * s.nu(kSurge);
+    return f;
+  };
+  auto make = [] {
+    MotionSystem sys;
+    sys.add("body", box(1.0, Vec3(1.0, 1.0, 1.0), Vec3::Zero(), Vec3::Zero()));
+    sys.state(0).eta(kSurge) = 1.0;
+    return sys;
+  };
+  auto steps = [&](MotionSystem& sys, Pc3Integrator& pc, int n) {
+    for (int i = 0; i < n; ++i) {
+      pc.predict(sys, dt);
+      pc.correct(sys, {force(sys.state(0))});
+    }
+  };
+  MotionSystem whole = make();
+  Pc3Integrator a(1, 0.0);
+  a.initialize(whole, {force(whole.state(0))});
+  steps(whole, a, 7);
+  const std::vector<double> saved = a.history();
+  const BodyState state = whole.state(0);
+  const double time = whole.time();
+  steps(whole, a, 13);
+
+  MotionSystem resumed = make();
+  resumed.state(0) = state;
+  resumed.set_time(time);
+  Pc3Integrator b(1, 0.0);
+  b.set_history(saved);
+  steps(resumed, b, 13);
+  EXPECT_EQ(resumed.state(0).eta, whole.state(0).eta);
+  EXPECT_EQ(resumed.state(0).nu, whole.state(0).nu);
+  EXPECT_EQ(b.history(), a.history());
+  // without the history the continuation differs (the test can tell)
+  MotionSystem fresh = make();
+  fresh.state(0) = state;
+  fresh.set_time(time);
+  Pc3Integrator c(1, 0.0);
+  c.initialize(fresh, {force(fresh.state(0))});
+  steps(fresh, c, 13);
+  EXPECT_NE(fresh.state(0).eta(kSurge), whole.state(0).eta(kSurge));
+  std::vector<double> cut(saved.begin(), saved.end() - 1);
+  EXPECT_THROW(Pc3Integrator(1, 0.0).set_history(cut), Error);
+}
+
 // Torque-free asymmetric body spinning about its axis of largest inertia with a small wobble:
 // kinetic energy and Earth-frame angular momentum conserved to 1e-8 over 1000 periods.
 TEST(RigidBody, TorqueFreeConservesEnergyAndAngularMomentum) {
