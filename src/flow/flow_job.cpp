@@ -24,6 +24,8 @@
 #include "core/schema.hpp"
 #include "core/summary.hpp"
 #include "core/timers.hpp"
+#include "flow/body_config.hpp"
+#include "flow/body_history.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/cavity_check.hpp"
 #include "flow/flow_config.hpp"
@@ -85,6 +87,11 @@ class FlowJob : public Job {
     const ProcessGroup& group = process_group();
     Distribution dist;
     read_overset_case(config, grid_, spec_);
+    body_ = read_body(config, spec_);
+    if (body_) {
+      spec_.settings.motion.driver = body_;
+      spec_.settings.motion.centre = body_->centre();
+    }
     if (group.size > 1) {
       if (has_overset_patches(grid_)) {
         cut_for_ranks(grid_, spec_.settings, group.size, dist);
@@ -158,7 +165,13 @@ class FlowJob : public Job {
     const InitialSpec init = spec_.initial;
     solver_->set_initial([init](const Eigen::Vector3d& x, double) { return init.at(x); }, {}, 0.0);
     const fs::path checkpoints = ctx.output / "checkpoints";
-    if (ctx.resume) resume(ctx, checkpoints);
+    if (ctx.resume) {
+      resume(ctx, checkpoints);
+    } else if (body_) {
+      body_->start(*solver_, grid_);  // the initial field's loads (collective)
+    }
+    std::optional<BodyHistory> bodies;
+    if (body_) bodies.emplace(ctx.output, writer_, ctx.resume);
     const double t_start = solver_->time();
     // Only the writer (rank 0) writes the run's files; every rank takes part in the collective
     // steps (gathering fields and loads, checkpoints of its own blocks).
@@ -202,6 +215,11 @@ class FlowJob : public Job {
     for (step = 1; solver_->time() < spec_.t_end * (1.0 - 1e-12); ++step) {
       before.take(*solver_);
       const StepReport r = solver_->step(spec_.t_end - solver_->time());
+      if (body_) {
+        auto timed = solver_->timers().scope("body motion");
+        body_->correct(*solver_, grid_);  // collective
+        bodies->row(r.step, r.time, *body_);
+      }
       max_cfl = std::max(max_cfl, r.cfl);
       dt_max = std::max(dt_max, r.dt);
       last_dt = r.dt;
@@ -250,6 +268,7 @@ class FlowJob : public Job {
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
     if (spec_.forces.enabled) report_forces(ctx);
+    if (bodies) bodies->report(ctx.summary, *body_);
     if (solver_->overset().any()) fringe_.report(ctx.summary, *solver_);
     if (turbulence_) turbulence_->report(ctx.summary);  // collective
     if (spec_.cavity.enabled) {
@@ -275,6 +294,7 @@ class FlowJob : public Job {
     for (const Eigen::Vector3d* v :
          {&f.motion.velocity, &f.motion.angular_velocity, &f.motion.centre})
       text += fmt::format(" {} {} {}", v->x(), v->y(), v->z());
+    if (body_) text += body_state_text(*body_);
     return io::checkpoint_hash(text);
   }
 
@@ -284,6 +304,7 @@ class FlowJob : public Job {
     const Layout& lay = solver_->layout();
     if (lay.ranks() > 1) ck.set_rank(lay.rank(), lay.ranks());
     solver_->save(ck);
+    if (body_) body_->save(ck);
     if (turbulence_) turbulence_->save(ck);
     ck.put("job/force_t", {history_t_.size()}, history_t_);
     std::vector<double> f;
@@ -314,6 +335,7 @@ class FlowJob : public Job {
     if (ck && ck->step() != lowest)
       ck = io::read_checkpoint(folder, lowest, lay.rank(), lay.ranks());
     ck->require_config_hash(state_hash());
+    if (body_) body_->restore(*ck);  // first: the solver places the grid at the body's pose
     solver_->restore(*ck);
     if (turbulence_) turbulence_->restore(*ck);
     history_t_ = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
@@ -322,7 +344,7 @@ class FlowJob : public Job {
     for (std::size_t k = 0; k < history_t_.size(); ++k)
       history_f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
     if (writer_) {
-      for (const char* csv : {"residuals.csv", "forces.csv"})
+      for (const char* csv : {"residuals.csv", "forces.csv", "bodies.csv"})
         cut_history(ctx.output / csv, solver_->steps());
     }
     log().info("resuming at step {} (t = {}) from {}", solver_->steps(), solver_->time(),
@@ -582,7 +604,8 @@ class FlowJob : public Job {
   forces::Loads last_loads_;
   grid::Grid grid_;
   std::unique_ptr<FlowSolver> solver_;
-  std::vector<double> iblank_;  ///< overset: per stored point, for the VTK output
+  std::shared_ptr<BodyCoupling> body_;  ///< [flow.body]: the blocks moved by the loads
+  std::vector<double> iblank_;          ///< overset: per stored point, for the VTK output
   FringeHistory fringe_;
   std::unique_ptr<TurbulenceModel> turbulence_;  ///< its stage refers to the solver: after it
 };

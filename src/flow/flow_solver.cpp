@@ -11,6 +11,7 @@
 namespace carena::flow {
 
 Eigen::Matrix3d GridMotion::rotation(double t) const {
+  if (driver) return driver->pose(t).rotation;
   const double w = angular_velocity.norm();
   if (!(w > 0.0)) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(w * t, angular_velocity / w).toRotationMatrix();
@@ -90,7 +91,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     connectivity_ = assembler_.assemble(overset_views(uncut, settings_.overset));
     // The lagged assembler starts from this state: its group connectivity is then cached from
     // the same positions (those as built) as the direct one's, also after a restart.
-    if (settings_.overset.lagged && settings_.motion.moving() && !settings_.moving_blocks.empty())
+    // (not for a computed motion: its positions at t + dt are known only once the step to t
+    // is done)
+    if (settings_.overset.lagged && settings_.motion.moving() && settings_.motion.prescribed() &&
+        !settings_.moving_blocks.empty())
       lagged_ = std::make_unique<overset::LaggedAssembler>(assembler_);
     overset_ = OversetRows(uncut, geo_.layout(), connectivity_, origin_);
     bcs_.set_overset(&overset_);
@@ -464,6 +468,10 @@ StepReport FlowSolver::step(double dt_limit) {
     inputs_.bdf = {(1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)};
   }
   inputs_.time = time_ + dt;
+  if (settings_.motion.driver) {
+    auto timed = timers_.scope("body motion");
+    settings_.motion.driver->advance(inputs_.time);
+  }
   place_grid(inputs_.time);
   if (!moving_.empty()) {
     auto timed = timers_.scope("overset assembly");

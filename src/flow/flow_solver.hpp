@@ -28,23 +28,59 @@
 
 namespace carena::flow {
 
-/// A prescribed rigid motion of the whole grid (docs/numerics.md, moving grids): the points
-/// built at x0 sit at x(t) = c0 + V t + R(omega t) (x0 - c0) and move at
-/// xdot = V + omega x (x - c0 - V t). Walls move with the grid (their `velocity` is relative to
-/// it); inflow and far-field velocities are those of the fluid in the inertial frame.
+/// Where a rigid motion has its blocks at one time: the point built at x0 is at
+/// x = origin + rotation (x0 - c0) and moves at velocity + angular_velocity x (x - origin).
+struct RigidPose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();            ///< where the centre c0 is [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          ///< of the centre [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s], inertial axes
+};
+
+/// A rigid motion computed as the run goes (a body moved by its equations of motion,
+/// flow::BodyCoupling), in place of a prescribed one. The solver calls advance() once per step,
+/// before it places the grid at that step's new time, then asks for the pose there.
+class MotionDriver {
+ public:
+  virtual ~MotionDriver() = default;
+  /// The step to t_next begins: the motion is predicted (or otherwise known) up to t_next.
+  virtual void advance(double t_next) = 0;
+  /// The pose at time t: the start time, the last time advance() reached, or a time between
+  /// the last two of those.
+  virtual RigidPose pose(double t) const = 0;
+};
+
+/// A rigid motion of the whole grid, or of its moving blocks (docs/numerics.md, moving grids).
+/// Prescribed: the points built at x0 sit at x(t) = c0 + V t + R(omega t) (x0 - c0) and move
+/// at xdot = V + omega x (x - c0 - V t). With a `driver`, the driver's poses instead. Walls
+/// move with the grid (their `velocity` is relative to it); inflow and far-field velocities are
+/// those of the fluid in the inertial frame.
 struct GridMotion {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          ///< V [m/s]
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< omega [rad/s]
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();            ///< c0, rotation centre at t = 0
-  bool moving() const { return !velocity.isZero(0.0) || !angular_velocity.isZero(0.0); }
+  std::shared_ptr<MotionDriver> driver;  ///< a computed motion (V and omega then unused)
+  bool moving() const { return driver || !velocity.isZero(0.0) || !angular_velocity.isZero(0.0); }
+  /// Whether the positions are a function of time alone (not computed as the run goes).
+  bool prescribed() const { return !driver; }
   Eigen::Matrix3d rotation(double t) const;
-  Eigen::Vector3d origin(double t) const { return centre + velocity * t; }
+  Eigen::Vector3d origin(double t) const {
+    return driver ? driver->pose(t).origin : Eigen::Vector3d(centre + velocity * t);
+  }
   /// Where the point built at x0 is at time t.
   Eigen::Vector3d position(const Eigen::Vector3d& x0, double t) const {
+    if (driver) {
+      const RigidPose q = driver->pose(t);
+      return q.origin + q.rotation * (x0 - centre);
+    }
     return origin(t) + rotation(t) * (x0 - centre);
   }
   /// Grid velocity at the current position x at time t.
   Eigen::Vector3d point_velocity(const Eigen::Vector3d& x, double t) const {
+    if (driver) {
+      const RigidPose q = driver->pose(t);
+      return q.velocity + q.angular_velocity.cross(x - q.origin);
+    }
     return velocity + angular_velocity.cross(x - origin(t));
   }
 };

@@ -9,15 +9,15 @@ carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_uni
   test_scalar_positivity.cpp
   test_wall_loads.cpp test_open_boundaries.cpp test_moving_grid.cpp test_multiblock.cpp
   test_overset_flow.cpp
-  PARTS core grid parallel io forces overset flow ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset flow TIMEOUT 900)
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 900)
 carena_add_gtest(test_overset_mms LABELS validation SOURCES test_overset_mms.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset flow TIMEOUT 1800)
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800)
 carena_add_gtest(test_flow_scalar LABELS validation SOURCES test_scalar_transport.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset flow)
+  PARTS core grid parallel io forces overset motion flow)
 carena_add_gtest(test_flow_cavity LABELS validation SOURCES test_cavity.cpp
-  PARTS core grid parallel io forces overset flow TIMEOUT 3600)
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 3600)
 
 # The flow job on a generated O-grid (grid from [grid], k faces made periodic), end to end.
 add_test(NAME flow.generated_ogrid_runs
@@ -29,12 +29,16 @@ set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
 # Cylinder at Re 100 end to end (cases/cylinder_re100*.toml); the full form runs five grids
 # and steps plus the towed twin (about an hour on one core).
 carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
-  PARTS core grid parallel io forces overset flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
 
 # Cylinder at Re 100 on overset grids (two and three levels) against the single O-grid; the
 # full form runs the shipped cases (about 20 minutes on one core).
+# A body moved by the flow ([flow.body]) against the unsteady Stokes theory (about 15 s short).
+carena_add_gtest(test_body_motion LABELS validation SOURCES test_body_motion.cpp
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800 ENVIRONMENT ${_flow_env})
+
 carena_add_gtest(test_overset_cylinder LABELS validation SOURCES test_overset_cylinder.cpp
-  PARTS core grid parallel io forces overset flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
 
 # Checkpoint, SIGKILL and --resume of the flow job through the carena executable.
 carena_add_gtest(test_flow_restart LABELS regression SOURCES test_flow_restart.cpp

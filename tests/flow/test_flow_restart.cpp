@@ -140,6 +140,14 @@ TEST(FlowRestart, SigkilledTowedOversetRunResumesBitForBit) {
       "overset_towed");
 }
 
+TEST(FlowRestart, SigkilledRunOfABodyMovedByTheFlowResumesBitForBit) {
+  // the body's state, the pose its grid was placed at, the integrator's history and the grid's
+  // velocities kept for its acceleration: each one left out breaks the continuation
+  expect_resume_reproduces(
+      std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_overset_body.toml",
+      "overset_body", {"body/state", "body/pose", "body/integrator", "body/grid_nu"});
+}
+
 TEST(FlowRestart, ResumeWithoutCheckpointsIsAClearError) {
   const fs::path out = fs::path(CARENA_BINARY_DIR) / "test-output" / "flow-restart" / "none";
   fs::remove_all(out);

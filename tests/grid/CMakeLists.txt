@@ -3,4 +3,4 @@ carena_add_gtest(test_grid LABELS unit
   PARTS core grid)
 # The grid job and `carena grid` end to end (Plot3D and VTK through src/io).
 carena_add_gtest(test_grid_job LABELS unit SOURCES test_grid_job.cpp
-  PARTS core grid parallel io forces overset flow app)
+  PARTS core grid parallel io forces overset motion flow app)

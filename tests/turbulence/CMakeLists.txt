@@ -6,7 +6,7 @@ if(CARENA_SANITIZE)
   set(_turbulence_env "ASAN_OPTIONS=detect_leaks=0")
 endif()
 carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp test_sst.cpp test_ddes.cpp
-  PARTS core grid parallel io forces flow overset turbulence ENVIRONMENT ${_turbulence_env})
+  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env})
 
 # The NASA TMR flat plate end to end (cases/flatplate_sst.toml); the full form runs three grids
 # (about 6 minutes on one core).
@@ -16,4 +16,4 @@ carena_add_gtest(test_flatplate LABELS validation SOURCES test_flatplate.cpp TIM
 # DDES switching on the Re 3900 cylinder (in-process, the fields inspected): about a minute in
 # the short form, five in the full one.
 carena_add_gtest(test_ddes_cylinder LABELS validation SOURCES test_ddes_cylinder.cpp TIMEOUT 3600
-  PARTS core grid parallel io forces flow overset turbulence ENVIRONMENT ${_turbulence_env})
+  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env})

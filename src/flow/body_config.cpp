@@ -1,0 +1,157 @@
+// The [flow.body] section: a rigid body moved by the flow's loads on its walls (BodyCoupling).
+#include "flow/body_config.hpp"
+
+#include <fmt/format.h>
+
+#include "core/case.hpp"
+#include "core/schema.hpp"
+#include "motion/ship_config.hpp"
+
+namespace carena::flow {
+
+namespace {
+const std::vector<double> zeros6{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+const bool declared = SchemaRegistry::instance().add(
+    SectionSchema("flow.body",
+                  "A rigid body moved by the flow (6-DOF equations of motion, src/motion): the "
+                  "loads on its wall patches, linear springs and an external load move the "
+                  "blocks of [flow.motion] blocks (docs/overset.md, \"Bodies moved by the "
+                  "flow\"). Axes are the grid's; eta is the rotation centre's displacement "
+                  "from where the grid was built and z-y-x Euler angles")
+        .add(KeySpec::boolean("enabled", false, "move the blocks by the body's equations"))
+        .add(KeySpec::string("name", "body", "name in bodies.csv and summary.json"))
+        .add(KeySpec::strings("patches", {},
+                              "wall patches whose pressure and viscous loads act on the body "
+                              "(required)"))
+        .add(KeySpec::real("mass", 1.0, "kg",
+                           "mass (of the grid's span, for a one-cell-thick 2D grid)")
+                 .above(0.0))
+        .add(KeySpec::reals("cg", {0.0, 0.0, 0.0}, "m", "centre of gravity, as built").length(3))
+        .add(KeySpec::reals("rotation_centre", {0.0, 0.0, 0.0}, "m",
+                            "centre of rotation as built (origin of eta, nu, the loads' "
+                            "moments and the springs)")
+                 .length(3))
+        .add(KeySpec::reals("radii_of_gyration", {1.0, 1.0, 1.0}, "m",
+                            "kxx, kyy, kzz about the centre of gravity")
+                 .length(3))
+        .add(KeySpec::reals("damping", zeros6, "-",
+                            "linear damping per degree of freedom (SI: N s/m, N m s)")
+                 .length(6))
+        .add(KeySpec::reals("stiffness", zeros6, "-",
+                            "linear springs about the position as built, per degree of "
+                            "freedom (SI: N/m, N m/rad)")
+                 .length(6))
+        .add(KeySpec::reals("external_load", zeros6, "-",
+                            "constant load in the grid's axes about the rotation centre (SI: "
+                            "N, N m), e.g. weight less buoyancy")
+                 .length(6))
+        .add(KeySpec::reals("added_mass", zeros6, "-",
+                            "estimate of the fluid's added mass per degree of freedom, body "
+                            "axes (SI: kg, kg m^2): integrated implicitly with the body's mass, "
+                            "its reaction to the grid's acceleration taken out of the loads; "
+                            "needed for stability once the added mass is a sizeable part of "
+                            "the mass, and without effect on a converged motion")
+                 .length(6))
+        .add(KeySpec::reals("initial_displacement", zeros6, "-",
+                            "eta at the start (SI: m, rad): the blocks start displaced from "
+                            "where they were built")
+                 .length(6))
+        .add(KeySpec::reals("initial_velocity", zeros6, "-",
+                            "nu at the start, body axes (SI: m/s, rad/s)")
+                 .length(6))
+        .add(KeySpec::strings("free", {},
+                              "free degrees of freedom (surge, sway, heave, roll, pitch, yaw; "
+                              "the others keep their initial velocity)"))
+        .add(KeySpec::string("integrator", "pc3",
+                             "6-DOF integrator, predicted before and corrected after each "
+                             "flow step: pc3 (AB3 / AM3)"))
+        .add(KeySpec::integer("max_corrections", 1, "corrections per step (one: loose coupling)")
+                 .range(1, 1))
+        .add(KeySpec::real("tolerance", 0.0, "-", "unused with one correction per step")
+                 .range(0.0, 1.0)));
+}  // namespace
+
+std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) {
+  Section s = config.section("flow.body");
+  if (!s.boolean("enabled")) return nullptr;
+  BodySpec b;
+  b.enabled = true;
+  b.name = s.string("name");
+  b.patches = s.strings("patches");
+  if (b.patches.empty()) s.fail("patches", "name the wall patches whose loads move the body");
+  for (const std::string& name : b.patches) {
+    bool wall = false;
+    for (const BoundaryCondition& bc : spec.boundaries)
+      wall = wall || (bc.patch == name && bc.kind == grid::BoundaryKind::Wall);
+    if (!wall)
+      s.fail("patches", "'" + name + "' is not a patch with a [[flow.boundary]] of kind wall");
+  }
+  b.rho = spec.forces.loads.rho;
+  const auto vec6 = [&s](const char* key) {
+    const auto v = s.reals(key);
+    motion::Vec6 out;
+    for (int i = 0; i < 6; ++i) out[i] = v[static_cast<std::size_t>(i)];
+    return out;
+  };
+  b.stiffness = vec6("stiffness");
+  b.external_load = vec6("external_load");
+  b.added_mass = vec6("added_mass");
+  b.initial.eta = vec6("initial_displacement");
+  b.initial.nu = vec6("initial_velocity");
+  for (int i = 0; i < 6; ++i) {
+    if (b.stiffness[i] < 0.0) s.fail("stiffness", "springs must not be negative");
+    if (b.added_mass[i] < 0.0) s.fail("added_mass", "an added mass must not be negative");
+  }
+  motion::RigidBody body = motion::rigid_body_from(s);
+  bool any = false;
+  for (const bool f : body.free()) any = any || f;
+  if (!any) s.fail("free", "no degree of freedom is free: name at least one, or disable the body");
+  const Section motion_section = config.section("flow.motion");
+  if (spec.moving_blocks.empty()) {
+    motion_section.fail("blocks",
+                        "[flow.body] moves the blocks named here: name the body's blocks");
+  }
+  for (const char* key : {"velocity", "angular_velocity"}) {
+    for (const double v : motion_section.reals(key)) {
+      if (v != 0.0) {
+        motion_section.fail(key,
+                            "a prescribed motion and [flow.body] exclude each other; the "
+                            "body's equations move the blocks");
+      }
+    }
+  }
+  if (motion_section.given("centre")) {
+    motion_section.fail("centre",
+                        "with [flow.body] the body's rotation_centre is the motion's centre");
+  }
+  std::unique_ptr<motion::Integrator> integrator;
+  try {
+    integrator = motion::IntegratorRegistry::instance().create(s.string("integrator"), s);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    s.fail("integrator", e.what());
+  }
+  if (!integrator->iterative()) {
+    s.fail("integrator", "'" + s.string("integrator") +
+                             "' is explicit; the flow coupling predicts and corrects (pc3)");
+  }
+  return std::make_shared<BodyCoupling>(std::move(b), std::move(body), std::move(integrator), 0.0);
+}
+
+std::string body_state_text(const BodyCoupling& body) {
+  const BodySpec& b = body.spec();
+  const motion::RigidBody& r = body.system().body(0);
+  std::string text = fmt::format(" body {} m {} cg {} {} {} rc {} {} {}", b.name, r.mass(),
+                                 r.cg().x(), r.cg().y(), r.cg().z(), r.rotation_centre().x(),
+                                 r.rotation_centre().y(), r.rotation_centre().z());
+  for (int i = 0; i < 6; ++i) {
+    text += fmt::format(" {} {} {} {} {}", b.stiffness[i], b.external_load[i], b.added_mass[i],
+                        r.damping()[i], r.free()[static_cast<std::size_t>(i)] ? 1 : 0);
+  }
+  for (const std::string& p : b.patches) text += " " + p;
+  return text;
+}
+
+}  // namespace carena::flow
