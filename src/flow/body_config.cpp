@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/case.hpp"
 #include "core/schema.hpp"
 #include "motion/ship_config.hpp"
@@ -43,8 +45,8 @@ const bool declared = SchemaRegistry::instance().add(
                             "freedom (SI: N/m, N m/rad)")
                  .length(6))
         .add(KeySpec::reals("external_load", zeros6, "-",
-                            "constant load in the grid's axes about the rotation centre (SI: "
-                            "N, N m), e.g. weight less buoyancy")
+                            "constant load in the grid's axes (SI: N, N m): a force through the "
+                            "rotation centre and a moment that does not turn with the body")
                  .length(6))
         .add(KeySpec::reals("added_mass", zeros6, "-",
                             "estimate of the fluid's added mass per degree of freedom, body "
@@ -72,7 +74,8 @@ const bool declared = SchemaRegistry::instance().add(
                  .range(0.0, 1.0)));
 }  // namespace
 
-std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) {
+std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
+                                        const grid::Grid& grid) {
   Section s = config.section("flow.body");
   if (!s.boolean("enabled")) return nullptr;
   BodySpec b;
@@ -86,6 +89,21 @@ std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) 
       wall = wall || (bc.patch == name && bc.kind == grid::BoundaryKind::Wall);
     if (!wall)
       s.fail("patches", "'" + name + "' is not a patch with a [[flow.boundary]] of kind wall");
+  }
+  for (const grid::Block& block : grid.blocks) {
+    for (const grid::Patch& p : block.patches()) {
+      if (std::find(b.patches.begin(), b.patches.end(), p.name) == b.patches.end()) continue;
+      if (std::find(spec.moving_blocks.begin(), spec.moving_blocks.end(), block.name()) ==
+          spec.moving_blocks.end()) {
+        s.fail("patches", "'" + p.name + "' lies on block '" + block.name() +
+                              "', which the body does not carry ([flow.motion] blocks)");
+      }
+    }
+  }
+  if (spec.settings.cfl > 0.0) {
+    config.section("flow").fail("cfl",
+                                "a body moved by the flow needs a fixed dt (its "
+                                "integrator's history starts again at every change)");
   }
   b.rho = spec.forces.loads.rho;
   const auto vec6 = [&s](const char* key) {
@@ -143,9 +161,11 @@ std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) 
 std::string body_state_text(const BodyCoupling& body) {
   const BodySpec& b = body.spec();
   const motion::RigidBody& r = body.system().body(0);
-  std::string text = fmt::format(" body {} m {} cg {} {} {} rc {} {} {}", b.name, r.mass(),
-                                 r.cg().x(), r.cg().y(), r.cg().z(), r.rotation_centre().x(),
-                                 r.rotation_centre().y(), r.rotation_centre().z());
+  const Eigen::Matrix3d& inertia = r.inertia_rotation_centre();
+  std::string text = fmt::format(
+      " body {} m {} cg {} {} {} rc {} {} {} I {} {} {} rho {}", b.name, r.mass(), r.cg().x(),
+      r.cg().y(), r.cg().z(), r.rotation_centre().x(), r.rotation_centre().y(),
+      r.rotation_centre().z(), inertia(0, 0), inertia(1, 1), inertia(2, 2), b.rho);
   for (int i = 0; i < 6; ++i) {
     text += fmt::format(" {} {} {} {} {}", b.stiffness[i], b.external_load[i], b.added_mass[i],
                         r.damping()[i], r.free()[static_cast<std::size_t>(i)] ? 1 : 0);

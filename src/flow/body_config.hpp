@@ -17,7 +17,10 @@ namespace carena::flow {
 /// The body of [flow.body], or null when it is not enabled. Throws carena::InputError naming
 /// the key when the body cannot move (no free degree of freedom, no wall patch, no blocks), or
 /// when a prescribed [flow.motion] velocity is given as well.
-std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec);
+/// A patch of the body on a block it does not carry, and a target CFL (a varying dt), are
+/// errors too. `grid` is the user's grid (the block names of [flow.motion] blocks).
+std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
+                                        const grid::Grid& grid);
 
 /// What a checkpoint's state depends on (mass properties, springs, loads, free degrees of
 /// freedom, patches), for the restart hash.

@@ -1,6 +1,7 @@
 #include "flow/body_coupling.hpp"
 
 #include <fmt/format.h>
+#include <mpi.h>
 
 #include <cmath>
 #include <utility>
@@ -60,6 +61,11 @@ RigidPose BodyCoupling::pose(double t) const {
   return placed_;
 }
 
+bool BodyCoupling::rotates() const {
+  const auto& free = system_.body(0).free();
+  return free[3] || free[4] || free[5] || !spec_.initial.nu.tail<3>().isZero(0.0);
+}
+
 Eigen::Vector3d BodyCoupling::spring_force() const {
   const motion::BodyState& s = system_.state(0);
   return -spec_.stiffness.head<3>().cwiseProduct(s.eta.head<3>());
@@ -85,6 +91,28 @@ void BodyCoupling::take_fluid_loads(const FlowSolver& solver, const grid::Grid& 
   w.centre = centre_;  // moves with the body's blocks: the rotation centre where it is now
   w.rho = spec_.rho;
   fluid_ = wall_loads(solver, grid, w);  // collective
+  const Layout& lay = solver.layout();
+  if (lay.ranks() > 1) {
+    // Every rank integrates the body: rank 0's sums, so that no rank's state can drift from
+    // another's by a reduction's round-off (the standard does not promise equal sums).
+    std::array<double, 13> v{};
+    const forces::Loads& l = fluid_;
+    for (int c = 0; c < 3; ++c) {
+      v[static_cast<std::size_t>(c)] = l.pressure_force[c];
+      v[3 + static_cast<std::size_t>(c)] = l.viscous_force[c];
+      v[6 + static_cast<std::size_t>(c)] = l.pressure_moment[c];
+      v[9 + static_cast<std::size_t>(c)] = l.viscous_moment[c];
+    }
+    v[12] = l.area;
+    MPI_Bcast(v.data(), 13, MPI_DOUBLE, 0, lay.comm());
+    for (int c = 0; c < 3; ++c) {
+      fluid_.pressure_force[c] = v[static_cast<std::size_t>(c)];
+      fluid_.viscous_force[c] = v[3 + static_cast<std::size_t>(c)];
+      fluid_.pressure_moment[c] = v[6 + static_cast<std::size_t>(c)];
+      fluid_.viscous_moment[c] = v[9 + static_cast<std::size_t>(c)];
+    }
+    fluid_.area = v[12];
+  }
 }
 
 void BodyCoupling::start(const FlowSolver& solver, const grid::Grid& grid) {

@@ -87,7 +87,7 @@ class FlowJob : public Job {
     const ProcessGroup& group = process_group();
     Distribution dist;
     read_overset_case(config, grid_, spec_);
-    body_ = read_body(config, spec_);
+    body_ = read_body(config, spec_, grid_);
     if (body_) {
       spec_.settings.motion.driver = body_;
       spec_.settings.motion.centre = body_->centre();

@@ -67,6 +67,31 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
+  if (settings_.motion.driver) {
+    // A computed motion: the far fields of a grid moving as a whole would need classifying
+    // again every step as its velocity changes, and a symmetry plane it carries would turn.
+    bool every = true;
+    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
+      every = every && moves(static_cast<int>(gb));
+    for (const auto& bc : bcs_.conditions()) {
+      if (every && bc.kind == grid::BoundaryKind::FarField) {
+        throw Error("flow: a body moved by the flow carries every block, far field '" + bc.patch +
+                    "' included, whose inflow and outflow parts would change with the body's "
+                    "velocity; give the body its own overset grid inside a resting background");
+      }
+    }
+    if (has_symmetry_ && settings_.motion.driver->rotates()) {
+      for (const BoundaryPoint& bp : bcs_.points()) {
+        const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
+        const int gb = geo_.layout().grid_block(geo_.layout().ijk(bp.node).block);
+        if (bc.kind == grid::BoundaryKind::Symmetry && moves(gb)) {
+          throw Error("flow: symmetry plane '" + bc.patch +
+                      "' moves with a body free to rotate, and would turn with it (symmetry "
+                      "planes must stay normal to a coordinate axis)");
+        }
+      }
+    }
+  }
   if (has_symmetry_ && !settings_.motion.angular_velocity.isZero(0.0)) {
     throw Error("block '" + block_name_ +
                 "': a symmetry plane cannot rotate with the grid (symmetry planes must stay "

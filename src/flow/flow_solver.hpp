@@ -45,9 +45,11 @@ class MotionDriver {
   virtual ~MotionDriver() = default;
   /// The step to t_next begins: the motion is predicted (or otherwise known) up to t_next.
   virtual void advance(double t_next) = 0;
-  /// The pose at time t: the start time, the last time advance() reached, or a time between
-  /// the last two of those.
+  /// The pose at time t, which must be the last time advance() reached (or the start time
+  /// before the first step): a computed motion is not known at other times.
   virtual RigidPose pose(double t) const = 0;
+  /// Whether the motion may rotate the blocks (a free rotational degree of freedom).
+  virtual bool rotates() const = 0;
 };
 
 /// A rigid motion of the whole grid, or of its moving blocks (docs/numerics.md, moving grids).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "flow/petsc_session.hpp"
 
 namespace carena::flow {
@@ -235,7 +236,16 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
     // BiCGStab breaks down where the shadow residual turns orthogonal to the new direction
     // (seen on the first step of a wall set moving impulsively in a fluid at rest); GMRES,
     // from the same initial guess, does not. The method is restored afterwards.
-    ++breakdowns_;
+    if (breakdowns_++ == 0) {
+      log().info(
+          "linear solver '{}': BiCGStab broke down; GMRES takes over such solves (not "
+          "logged again)",
+          name_);
+    }
+    PCSide side = PC_RIGHT;
+    KSPNormType norm_type = KSP_NORM_UNPRECONDITIONED;
+    petsc_check(KSPGetPCSide(s.ksp, &side), "KSPGetPCSide");
+    petsc_check(KSPGetNormType(s.ksp, &norm_type), "KSPGetNormType");
     petsc_check(VecGetArray(s.x, &px), "VecGetArray");
     for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
     petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
@@ -245,8 +255,8 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
     petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
     KSPGetConvergedReason(s.ksp, &reason);
     petsc_check(KSPSetType(s.ksp, method.c_str()), "KSPSetType");
-    petsc_check(KSPSetPCSide(s.ksp, PC_RIGHT), "KSPSetPCSide");
-    petsc_check(KSPSetNormType(s.ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    petsc_check(KSPSetPCSide(s.ksp, side), "KSPSetPCSide");
+    petsc_check(KSPSetNormType(s.ksp, norm_type), "KSPSetNormType");
   }
   LinearSolveResult r;
   PetscInt its = 0;

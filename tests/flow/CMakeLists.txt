@@ -26,6 +26,42 @@ add_test(NAME flow.generated_ogrid_runs
 set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "done in" ENVIRONMENT "${_flow_env}")
 
+# [flow.body] input errors name the key and what was expected (before any step runs).
+foreach(_bad "free=[]|flow.body.free': no degree of freedom is free"
+             "patches=[\"imin\"]|flow.body.patches': 'imin' is not a patch with a \\[\\[flow.boundary\\]\\] of kind wall"
+             "added_mass=[0,-1,0,0,0,0]|flow.body.added_mass': an added mass must not be negative")
+  string(REPLACE "|" ";" _pair "${_bad}")
+  list(GET _pair 0 _set)
+  list(GET _pair 1 _expect)
+  string(REGEX REPLACE "[^a-z_]" "" _name "${_set}")
+  add_test(NAME flow.body_input_error_${_name}
+    COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
+      --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+      --set flow.body.${_set})
+  set_tests_properties(flow.body_input_error_${_name} PROPERTIES LABELS unit WILL_FAIL FALSE
+    PASS_REGULAR_EXPRESSION "${_expect}" ENVIRONMENT "${_flow_env}")
+endforeach()
+add_test(NAME flow.body_needs_a_fixed_time_step
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite --set flow.cfl=0.5)
+set_tests_properties(flow.body_needs_a_fixed_time_step PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "flow.cfl': a body moved by the flow needs a fixed dt"
+  ENVIRONMENT "${_flow_env}")
+add_test(NAME flow.body_carrying_far_fields_is_refused
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+    "--set=flow.motion.blocks=[\"cylinder\", \"background\"]")
+set_tests_properties(flow.body_carrying_far_fields_is_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "carries every block, far field 'imin' included"
+  ENVIRONMENT "${_flow_env}")
+add_test(NAME flow.body_and_prescribed_motion_exclude_each_other
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+    --set flow.motion.velocity=[1,0,0])
+set_tests_properties(flow.body_and_prescribed_motion_exclude_each_other PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "flow.motion.velocity': a prescribed motion and \\[flow.body\\] exclude each other"
+  ENVIRONMENT "${_flow_env}")
+
 # Cylinder at Re 100 end to end (cases/cylinder_re100*.toml); the full form runs five grids
 # and steps plus the towed twin (about an hour on one core).
 carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp

@@ -16,9 +16,9 @@
 //
 // Measured (23 Dec, one core), from the zero crossings and extrema after the first:
 //   full form (129 x 61 O-grid in 121 x 121, dt = T/100, six periods, 72 s):
-//     omega_d -0.09 %, sigma +0.3 %;
-//   short form (65 x 31 in 61 x 61, dt = T/50, four periods, 12 s): omega_d -0.17 %,
-//     sigma +1.5 %.
+//     omega_d -0.09 %, sigma +0.21 % (dt = T/200: -0.05 %, +0.10 %);
+//   short form (65 x 31 in 61 x 61, dt = T/50, four periods, 12 s): omega_d -0.16 %,
+//     sigma +1.41 %.
 // Bands: omega_d within 0.5 % and sigma within 3 % (full) or 4 % (short): the theory is linear
 // and the run has KC = 2 pi A / D = 0.13 at the start, and the successive half cycles' decay
 // rates differ by about 4 % of their mean (a small drift of the equilibrium), which the fit
@@ -45,7 +45,7 @@ namespace fs = std::filesystem;
 using Complex = std::complex<double>;
 
 /// K1(z) / K0(z) by the asymptotic expansion of K_n (Abramowitz & Stegun 9.7.2), for |z| large
-/// (about 9 here: the terms fall until k = 2 |z|, and fourteen leave under 1e-9) and |arg z| < 3 pi
+/// (about 9 here: fourteen terms leave 6e-9, near the series' best at this |z|) and |arg z| < 3 pi
 /// / 2.
 Complex bessel_k_ratio(Complex z) {
   const auto series = [&z](double order) {

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <thread>
@@ -118,6 +119,13 @@ void expect_resume_reproduces(const std::string& file, const std::string& tag,
     ASSERT_EQ(steps.size(), 120u);
     for (std::size_t k = 0; k < steps.size(); ++k) EXPECT_EQ(steps[k], static_cast<long>(k + 1));
     EXPECT_EQ(steps_in(broken / "forces.csv"), steps_in(whole / "forces.csv"));
+    if (fs::exists(whole / "bodies.csv")) {  // a body's motion, every row as written
+      const auto text = [](const fs::path& f) {
+        std::ifstream in(f);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      };
+      EXPECT_EQ(text(broken / "bodies.csv"), text(whole / "bodies.csv"));
+    }
   }
   EXPECT_GE(killed_mid_run, 1) << "no kill landed before the run ended: nothing was tested";
 }
@@ -142,7 +150,9 @@ TEST(FlowRestart, SigkilledTowedOversetRunResumesBitForBit) {
 
 TEST(FlowRestart, SigkilledRunOfABodyMovedByTheFlowResumesBitForBit) {
   // the body's state, the pose its grid was placed at, the integrator's history and the grid's
-  // velocities kept for its acceleration: each one left out breaks the continuation
+  // velocities kept for its acceleration must be in the checkpoint (restoring the grid's
+  // velocities as zeros made this test fail, checked by hand on 2026-12-23); the checkpoint
+  // compared holds the body's state, and bodies.csv must equal the whole run's
   expect_resume_reproduces(
       std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_overset_body.toml",
       "overset_body", {"body/state", "body/pose", "body/integrator", "body/grid_nu"});

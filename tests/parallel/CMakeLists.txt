@@ -5,7 +5,7 @@ carena_add_gtest(test_parallel LABELS unit SOURCES test_halo.cpp test_decompose.
 find_package(MPI REQUIRED COMPONENTS C)
 add_executable(test_mpi_flow test_mpi_flow.cpp ../flow/mms_solution.cpp)
 target_link_libraries(test_mpi_flow PRIVATE carena_core carena_grid carena_parallel carena_io
-  carena_forces carena_flow carena_overset carena_turbulence GTest::gtest GTest::gtest_main Threads::Threads)
+  carena_forces carena_motion carena_flow carena_overset carena_turbulence GTest::gtest GTest::gtest_main Threads::Threads)
 target_include_directories(test_mpi_flow PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 carena_set_warnings(test_mpi_flow)
 add_test(NAME parallel.flow_on_two_ranks

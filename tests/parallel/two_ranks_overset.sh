@@ -7,7 +7,8 @@
 # same overset counts. Tight tolerances for every linear system, so that what is compared is the
 # coupling across ranks, not two solver stopping points. Then a 2-rank run stopped at t = 0.15
 # (checkpoints of each rank's blocks) and resumed with --resume to t = 0.3 must reproduce the
-# uninterrupted 2-rank run's forces to the last digit written. And 1 rank against 2 with SST.
+# uninterrupted 2-rank run's forces to the last digit written. And 1 rank against 2 with SST,
+# and with a body moved by the flow (its motion and loads in bodies.csv to 1e-8).
 # usage: two_ranks_overset.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
@@ -25,6 +26,12 @@ sst=(--set flow.t_end=0.1 --set flow.turbulence.model=sst --set flow.nu=1e-4
 "$carena" run "$case_file" -o "$out/sst_one" "${common[@]}" "${sst[@]}" > "$out.sst_one.log" 2>&1
 "$mpiexec" -np 2 --oversubscribe "$carena" run "$case_file" -o "$out/sst_two" "${common[@]}" \
   "${sst[@]}" > "$out.sst_two.log" 2>&1
+# a body moved by the flow (restart_overset_body.toml beside the case: free in surge, sway and
+# yaw): every rank integrates the same body state from the loads summed over the ranks
+body_case="$(dirname "$case_file")/restart_overset_body.toml"
+"$carena" run "$body_case" -o "$out/body_one" "${common[@]}" > "$out.body_one.log" 2>&1
+"$mpiexec" -np 2 --oversubscribe "$carena" run "$body_case" -o "$out/body_two" "${common[@]}" \
+  > "$out.body_two.log" 2>&1
 # the resumed run with the case's own tolerances (as the one-process restart test: with the
 # tight ones above, quantities at round-off level, the side force of this symmetric flow,
 # differ in their last digits after a restart on one process too)
@@ -64,6 +71,20 @@ print(f"1 rank against 2: forces differ by {worst:.3e} of their largest value at
 worst_sst = difference(one + "/../sst_one", two + "/../sst_two", 10)
 print(f"the same with SST: {worst_sst:.3e}")
 assert worst_sst <= 1e-8, "the ranks change the SST answer"
+def table(file):
+    with open(file) as f:
+        rows = list(csv.reader(f))
+    return rows[0], [[float(v) for v in r] for r in rows[1:]]
+head, a = table(one + "/../body_one/bodies.csv")
+_, b = table(two + "/../body_two/bodies.csv")
+assert len(a) == len(b) == 30, f"{len(a)} and {len(b)} body rows"
+worst_body = 0.0
+for c in range(2, len(head)):  # each column against its own largest value
+    scale = max(abs(r[c]) for r in a)
+    if scale > 0.0:
+        worst_body = max(worst_body, max(abs(x[c] - y[c]) for x, y in zip(a, b)) / scale)
+print(f"a body moved by the flow: its motion and loads differ by {worst_body:.3e} at most")
+assert worst_body <= 1e-8, "the ranks change the body's motion"
 assert value(two, "ranks") == 2, "not on 2 ranks"
 for key in ("steps", "overset_receptors", "overset_holes", "overset_orphans",
             "overset_uncovered_points"):
