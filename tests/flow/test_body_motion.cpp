@@ -16,7 +16,7 @@
 //
 // Measured (23 Dec, one core), from the zero crossings and extrema after the first:
 //   full form (129 x 61 O-grid in 121 x 121, dt = T/100, six periods, 72 s):
-//     omega_d -0.09 %, sigma +0.21 % (dt = T/200: -0.05 %, +0.10 %);
+//     omega_d -0.09 %, sigma +0.21 % (dt = T/200: -0.05 %, +0.10 %; T/400: -0.015 %, +0.03 %);
 //   short form (65 x 31 in 61 x 61, dt = T/50, four periods, 12 s): omega_d -0.16 %,
 //     sigma +1.41 %.
 // Bands: omega_d within 0.5 % and sigma within 3 % (full) or 4 % (short): the theory is linear
