@@ -5,8 +5,9 @@
 //
 // Reference: the linear (small-amplitude) unsteady Stokes flow around an oscillating cylinder
 // (Stokes 1851, "On the effect of the internal friction of fluids on the motion of
-// pendulums", Trans. Cambridge Phil. Soc. 9; the form below as in Landau & Lifshitz, "Fluid
-// Mechanics", sec. 24). For a displacement X e^(st) the fluid's force per span is
+// pendulums", Trans. Cambridge Phil. Soc. 9, gave its limits; the closed form in modified
+// Bessel functions is Stuart's, "Unsteady boundary layers", in Rosenhead (ed.), "Laminar
+// Boundary Layers", Oxford 1963). For a displacement X e^(st) the fluid's force per span is
 //   F = -m_f s^2 X [1 + 4 K1(l) / (l K0(l))],   l = R sqrt(s / nu),   m_f = rho pi R^2,
 // which for s = i omega and large beta = D^2 f / nu gives Wang's (1968) added-mass coefficient
 // 1 + 4 (pi beta)^-1/2 + ... and damping. The free decay of mass m on spring k is then the root
@@ -175,7 +176,8 @@ TEST(BodyMotion, SpringMountedCylinderDecaysAsTheUnsteadyStokesTheory) {
       "flow)\n\n%s form: cases/overset_cylinder_free_decay.toml%s. Mass ratio 2, beta = 50, "
       "released 0.02 D from rest; the O-grid moves in sway inside the resting background, "
       "driven by the flow's loads. Reference: the unsteady Stokes flow of an oscillating "
-      "cylinder (Stokes 1851), free-decay root of (m + m_f G(s)) s^2 + k = 0. Bands: omega_d "
+      "cylinder (Stokes 1851; Stuart 1963), free-decay root of (m + m_f G(s)) s^2 + k = 0. Bands: "
+      "omega_d "
       "within 0.5 %%, sigma within %s.\n\n| | damped frequency omega_d [rad/s] | decay rate "
       "sigma [1/s] |\n|---|---|---|\n| carena | %.5f (%+.2f %%) | %.5f (%+.2f %%) |\n| "
       "unsteady Stokes theory | %.5f | %.5f |\n| without the fluid | %.5f | 0 |\n\n"
