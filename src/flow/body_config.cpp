@@ -7,6 +7,7 @@
 
 #include "core/case.hpp"
 #include "core/schema.hpp"
+#include "flow/frame_motion.hpp"
 #include "motion/ship_config.hpp"
 
 namespace carena::flow {
@@ -72,10 +73,28 @@ const bool declared = SchemaRegistry::instance().add(
                  .range(1, 1))
         .add(KeySpec::real("tolerance", 0.0, "-", "unused with one correction per step")
                  .range(0.0, 1.0)));
+const bool frame_declared = SchemaRegistry::instance().add(
+    SectionSchema("flow.frame",
+                  "A frame of the body hierarchy carrying grid blocks: it turns about an axis "
+                  "fixed in its parent, the [flow.body] body or the inertial frame, by "
+                  "delta(t) = angle + rate t + amplitude sin(2 pi frequency t) (a rudder on its "
+                  "stock, a propeller on its shaft; docs/overset.md \"Frames on bodies\")",
+                  true)
+        .add(KeySpec::string("name", "frame", "name, for messages"))
+        .add(KeySpec::strings("blocks", {}, "the blocks the frame carries (required)"))
+        .add(KeySpec::string("parent", "body", "body ([flow.body]) or earth")
+                 .choices({"body", "earth"}))
+        .add(KeySpec::reals("point", {0.0, 0.0, 0.0}, "m", "a point of the axis, as built")
+                 .length(3))
+        .add(KeySpec::reals("axis", {0.0, 0.0, 1.0}, "-", "axis direction, as built").length(3))
+        .add(KeySpec::real("angle", 0.0, "rad", "delta at t = 0 (e.g. \"10 deg\")"))
+        .add(KeySpec::real("rate", 0.0, "rad/s", "constant turning rate (e.g. \"600 rpm\")"))
+        .add(KeySpec::real("amplitude", 0.0, "rad", "amplitude of the sinusoidal part"))
+        .add(KeySpec::real("frequency", 0.0, "Hz", "frequency of the sinusoidal part")
+                 .range(0.0, 1e9)));
 }  // namespace
 
-std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
-                                        const grid::Grid& grid) {
+std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) {
   Section s = config.section("flow.body");
   if (!s.boolean("enabled")) return nullptr;
   BodySpec b;
@@ -89,16 +108,6 @@ std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
       wall = wall || (bc.patch == name && bc.kind == grid::BoundaryKind::Wall);
     if (!wall)
       s.fail("patches", "'" + name + "' is not a patch with a [[flow.boundary]] of kind wall");
-  }
-  for (const grid::Block& block : grid.blocks) {
-    for (const grid::Patch& p : block.patches()) {
-      if (std::find(b.patches.begin(), b.patches.end(), p.name) == b.patches.end()) continue;
-      if (std::find(spec.moving_blocks.begin(), spec.moving_blocks.end(), block.name()) ==
-          spec.moving_blocks.end()) {
-        s.fail("patches", "'" + p.name + "' lies on block '" + block.name() +
-                              "', which the body does not carry ([flow.motion] blocks)");
-      }
-    }
   }
   if (spec.settings.cfl > 0.0) {
     config.section("flow").fail("cfl",
@@ -156,6 +165,69 @@ std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
                              "' is explicit; the flow coupling predicts and corrects (pc3)");
   }
   return std::make_shared<BodyCoupling>(std::move(b), std::move(body), std::move(integrator), 0.0);
+}
+
+std::vector<FlowSettings::BlockMotion> read_frames(Case& config, const FlowCaseSpec& spec,
+                                                   const grid::Grid& grid, bool body,
+                                                   std::string& state_text) {
+  std::vector<FlowSettings::BlockMotion> out;
+  std::vector<std::string> on_body = spec.moving_blocks;  // blocks the body carries, in the end
+  const auto index_of = [&grid](const std::string& name) {
+    for (std::size_t b = 0; b < grid.blocks.size(); ++b)
+      if (grid.blocks[b].name() == name) return static_cast<int>(b);
+    return -1;
+  };
+  std::vector<std::string> taken = spec.moving_blocks;
+  for (const Section& f : config.list("flow.frame")) {
+    FlowSettings::BlockMotion m;
+    AxisLaw law;
+    const auto p = f.reals("point"), a = f.reals("axis");
+    law.point = {p[0], p[1], p[2]};
+    law.axis = {a[0], a[1], a[2]};
+    if (!(law.axis.norm() > 0.0)) f.fail("axis", "the axis must not be zero");
+    law.angle = f.real("angle");
+    law.rate = f.real("rate");
+    law.amplitude = f.real("amplitude");
+    law.frequency = f.real("frequency");
+    const bool on = f.string("parent") == "body";
+    if (on && !body) f.fail("parent", "there is no [flow.body] (enabled) to carry the frame");
+    const auto names = f.strings("blocks");
+    if (names.empty()) f.fail("blocks", "name the blocks the frame carries");
+    for (const std::string& name : names) {
+      const int b = index_of(name);
+      if (b < 0) f.fail("blocks", "the grid has no block '" + name + "'");
+      if (std::find(taken.begin(), taken.end(), name) != taken.end())
+        f.fail("blocks", "block '" + name + "' already moves with [flow.motion] or a frame");
+      taken.push_back(name);
+      m.blocks.push_back(b);
+      if (on) on_body.push_back(name);
+    }
+    GridMotion parent;
+    if (on) parent = spec.settings.motion;
+    m.motion.centre = law.point;
+    m.motion.driver = std::make_shared<FrameMotion>(f.string("name"), parent, law);
+    state_text += fmt::format(" frame {} {} {} {} {} {} {} {} {} {}", on ? 1 : 0, law.point.x(),
+                              law.point.y(), law.point.z(), law.axis.x(), law.axis.y(),
+                              law.axis.z(), law.angle, law.rate, law.amplitude);
+    state_text += fmt::format(" {}", law.frequency);
+    for (const int b : m.blocks) state_text += fmt::format(" b{}", b);
+    out.push_back(std::move(m));
+  }
+  if (body) {  // the body's walls lie on blocks it carries, directly or through its frames
+    Section s = config.section("flow.body");
+    const auto patches = s.strings("patches");
+    for (const grid::Block& block : grid.blocks) {
+      for (const grid::Patch& p : block.patches()) {
+        if (std::find(patches.begin(), patches.end(), p.name) == patches.end()) continue;
+        if (std::find(on_body.begin(), on_body.end(), block.name()) == on_body.end()) {
+          s.fail("patches", "'" + p.name + "' lies on block '" + block.name() +
+                                "', which the body does not carry ([flow.motion] blocks, or a "
+                                "[[flow.frame]] on the body)");
+        }
+      }
+    }
+  }
+  return out;
 }
 
 std::string body_state_text(const BodyCoupling& body) {

@@ -17,10 +17,16 @@ namespace carena::flow {
 /// The body of [flow.body], or null when it is not enabled. Throws carena::InputError naming
 /// the key when the body cannot move (no free degree of freedom, no wall patch, no blocks), or
 /// when a prescribed [flow.motion] velocity is given as well.
-/// A patch of the body on a block it does not carry, and a target CFL (a varying dt), are
-/// errors too. `grid` is the user's grid (the block names of [flow.motion] blocks).
-std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec,
-                                        const grid::Grid& grid);
+/// A target CFL (a varying dt) is an error too.
+std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec);
+
+/// The [[flow.frame]] sections as further motions of their blocks (indices into `grid`, the
+/// user's grid), after the body's, which `spec.settings.motion` holds (their parent); appends
+/// what a checkpoint depends on to `state_text`. Also checks that the body's patches lie on
+/// blocks it carries, directly or through its frames. Throws carena::InputError naming the key.
+std::vector<FlowSettings::BlockMotion> read_frames(Case& config, const FlowCaseSpec& spec,
+                                                   const grid::Grid& grid, bool body,
+                                                   std::string& state_text);
 
 /// What a checkpoint's state depends on (mass properties, springs, loads, free degrees of
 /// freedom, patches), for the restart hash.

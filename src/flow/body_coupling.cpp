@@ -61,9 +61,14 @@ RigidPose BodyCoupling::pose(double t) const {
   return placed_;
 }
 
-bool BodyCoupling::rotates() const {
+bool BodyCoupling::keeps_normal(const Eigen::Vector3d& n) const {
+  // every axis the body may turn about (a free rotation, or an initial rate) parallel to n
   const auto& free = system_.body(0).free();
-  return free[3] || free[4] || free[5] || !spec_.initial.nu.tail<3>().isZero(0.0);
+  for (int i = 0; i < 3; ++i) {
+    if (!free[static_cast<std::size_t>(3 + i)] && spec_.initial.nu[3 + i] == 0.0) continue;
+    if (Eigen::Vector3d::Unit(i).cross(n).norm() > 1e-12) return false;
+  }
+  return true;
 }
 
 Eigen::Vector3d BodyCoupling::spring_force() const {
@@ -88,7 +93,8 @@ motion::Vec6 BodyCoupling::body_loads(const motion::BodyState& s) const {
 void BodyCoupling::take_fluid_loads(const FlowSolver& solver, const grid::Grid& grid) {
   WallLoadsSpec w;
   w.patches = spec_.patches;
-  w.centre = centre_;  // moves with the body's blocks: the rotation centre where it is now
+  w.centre = placed_.origin;   // the rotation centre where the grid has it (child frames' walls
+  w.centre_is_current = true;  // included)
   w.rho = spec_.rho;
   fluid_ = wall_loads(solver, grid, w);  // collective
   const Layout& lay = solver.layout();

@@ -63,7 +63,7 @@ class BodyCoupling final : public MotionDriver {
   // MotionDriver
   void advance(double t_next) override;
   RigidPose pose(double t) const override;
-  bool rotates() const override;
+  bool keeps_normal(const Eigen::Vector3d& n) const override;
 
   /// The loads at the initial state (the flow's initial field): needed before the first step.
   /// Collective over the ranks.

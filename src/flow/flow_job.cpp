@@ -87,11 +87,12 @@ class FlowJob : public Job {
     const ProcessGroup& group = process_group();
     Distribution dist;
     read_overset_case(config, grid_, spec_);
-    body_ = read_body(config, spec_, grid_);
+    body_ = read_body(config, spec_);
     if (body_) {
       spec_.settings.motion.driver = body_;
       spec_.settings.motion.centre = body_->centre();
     }
+    spec_.settings.more_motions = read_frames(config, spec_, grid_, body_ != nullptr, frames_text_);
     if (group.size > 1) {
       if (has_overset_patches(grid_)) {
         cut_for_ranks(grid_, spec_.settings, group.size, dist);
@@ -295,6 +296,7 @@ class FlowJob : public Job {
          {&f.motion.velocity, &f.motion.angular_velocity, &f.motion.centre})
       text += fmt::format(" {} {} {}", v->x(), v->y(), v->z());
     if (body_) text += body_state_text(*body_);
+    text += frames_text_;
     return io::checkpoint_hash(text);
   }
 
@@ -605,6 +607,7 @@ class FlowJob : public Job {
   grid::Grid grid_;
   std::unique_ptr<FlowSolver> solver_;
   std::shared_ptr<BodyCoupling> body_;  ///< [flow.body]: the blocks moved by the loads
+  std::string frames_text_;             ///< [[flow.frame]]s, for the checkpoints' hash
   std::vector<double> iblank_;          ///< overset: per stored point, for the VTK output
   FringeHistory fringe_;
   std::unique_ptr<TurbulenceModel> turbulence_;  ///< its stage refers to the solver: after it

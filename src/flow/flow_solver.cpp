@@ -45,6 +45,7 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
                : std::function<Eigen::Vector3d(const Eigen::Vector3d&)>()),
       settings_(std::move(settings)),
       momentum_(geo_, bcs_) {
+  set_motions(grid.blocks.size());
   const std::size_t n = geo_.layout().size();
   for (std::size_t c = 0; c < 3; ++c) {
     u_[c].assign(n, 0.0);
@@ -62,31 +63,39 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   p_.assign(n, 0.0);
   p_old_.assign(n, 0.0);
   nu_.assign(n, settings_.nu);
-  if (settings_.motion.moving())
+  bool any_moves = false, one_motion = true;
+  for (const int k : block_motion_) {
+    any_moves = any_moves || k >= 0;
+    one_motion = one_motion && k == block_motion_.front();
+  }
+  if (any_moves)
     for (auto& v : xdot_) v.assign(n, 0.0);
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
-  if (settings_.motion.driver) {
-    // A computed motion: the far fields of a grid moving as a whole would need classifying
-    // again every step as its velocity changes, and a symmetry plane it carries would turn.
-    bool every = true;
-    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
-      every = every && moves(static_cast<int>(gb));
-    for (const auto& bc : bcs_.conditions()) {
-      if (every && bc.kind == grid::BoundaryKind::FarField) {
-        throw Error("flow: a body moved by the flow carries every block, far field '" + bc.patch +
-                    "' included, whose inflow and outflow parts would change with the body's "
-                    "velocity; give the body its own overset grid inside a resting background");
+  for (std::size_t k = 0; k < motions_.size(); ++k) {
+    const GridMotion& m = motions_[k];
+    const auto moved_by = [&](int gb) { return motion_of(gb) == static_cast<int>(k); };
+    if (m.driver && one_motion && any_moves) {
+      // A computed motion of the grid as a whole: its far fields would need classifying
+      // again every step as the velocity changes.
+      for (const auto& bc : bcs_.conditions()) {
+        if (bc.kind == grid::BoundaryKind::FarField) {
+          throw Error("flow: a body moved by the flow carries every block, far field '" + bc.patch +
+                      "' included, whose inflow and outflow parts would change with the body's "
+                      "velocity; give the body its own overset grid inside a resting background");
+        }
       }
     }
-    if (has_symmetry_ && settings_.motion.driver->rotates()) {
+    // A symmetry plane carried by a motion that may rotate would turn with it (the first
+    // prescribed motion is checked for the whole grid below).
+    if (has_symmetry_ && (k > 0 || m.driver)) {
       for (const BoundaryPoint& bp : bcs_.points()) {
         const auto& bc = bcs_.conditions()[static_cast<std::size_t>(bp.condition)];
-        const int gb = geo_.layout().grid_block(geo_.layout().ijk(bp.node).block);
-        if (bc.kind == grid::BoundaryKind::Symmetry && moves(gb)) {
+        if (bc.kind == grid::BoundaryKind::Symmetry && !m.keeps_normal(bp.normal) &&
+            moved_by(geo_.layout().grid_block(geo_.layout().ijk(bp.node).block))) {
           throw Error("flow: symmetry plane '" + bc.patch +
-                      "' moves with a body free to rotate, and would turn with it (symmetry "
+                      "' moves with a motion that may rotate, and would turn with it (symmetry "
                       "planes must stay normal to a coordinate axis)");
         }
       }
@@ -118,29 +127,29 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     // the same positions (those as built) as the direct one's, also after a restart.
     // (not for a computed motion: its positions at t + dt are known only once the step to t
     // is done)
-    if (settings_.overset.lagged && settings_.motion.moving() && settings_.motion.prescribed() &&
-        !settings_.moving_blocks.empty())
+    bool prescribed = true;
+    for (const GridMotion& m : motions_) prescribed = prescribed && m.prescribed();
+    if (settings_.overset.lagged && any_moves && !one_motion && prescribed)
       lagged_ = std::make_unique<overset::LaggedAssembler>(assembler_);
     overset_ = OversetRows(uncut, geo_.layout(), connectivity_, origin_);
     bcs_.set_overset(&overset_);
   }
-  if (settings_.motion.moving() && !settings_.moving_blocks.empty()) {
+  if (any_moves) {
     const Layout& lay = geo_.layout();
-    for (const int b : settings_.moving_blocks) {
-      if (b < 0 || b >= static_cast<int>(grid.blocks.size()))
-        throw Error(fmt::format("flow: moving block {} is not a block of the grid", b));
-    }
     moving_.assign(n, 0);
-    for (std::size_t q = 0; q < n; ++q)
-      moving_[q] = moves(lay.grid_block(lay.ijk(q).block)) ? 1 : 0;
-    // every block of the grid, not only this rank's
-    bool all = true;
-    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb)
-      all = all && moves(static_cast<int>(gb));
-    if (!all) {
+    motion_points_.assign(motions_.size(), std::vector<char>(n, 0));
+    for (std::size_t q = 0; q < n; ++q) {
+      const int k = motion_of(lay.grid_block(lay.ijk(q).block));
+      if (k < 0) continue;
+      moving_[q] = 1;
+      motion_points_[static_cast<std::size_t>(k)][q] = 1;
+    }
+    // every block of the grid, not only this rank's, with the one motion
+    if (!one_motion) {
       if (!overset_.any()) {
         throw Error(
-            "flow: [flow.motion] blocks moves some blocks relative to the others, which "
+            "flow: [flow.motion] blocks (or a [[flow.frame]]) moves some blocks relative to the "
+            "others, which "
             "needs overset grids (blocks '" +
             block_name_ + "' have no overset patch)");
       }
@@ -161,18 +170,31 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       }
       built_ = uncut;
       placed_ = uncut;
-      uncut_moves_.assign(uncut.blocks.size(), 0);
+      uncut_motion_.assign(uncut.blocks.size(), -1);
       for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
         if (moves(static_cast<int>(gb)))
-          uncut_moves_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] = 1;
+          uncut_motion_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] =
+              motion_of(static_cast<int>(gb));
       }
       for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
-        if (moves(static_cast<int>(gb)) !=
-            (uncut_moves_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] != 0))
-          throw Error("flow: the pieces of a block cut for the ranks must all move or all rest");
+        if (motion_of(static_cast<int>(gb)) !=
+            uncut_motion_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))])
+          throw Error("flow: the pieces of a block cut for the ranks must move together");
+      }
+      // blocks of one overset group keep their connectivity to each other: one motion
+      const auto& group = settings_.overset.group;
+      for (std::size_t a = 0; a < group.size() && a < uncut_motion_.size(); ++a) {
+        for (std::size_t b = a + 1; b < group.size() && b < uncut_motion_.size(); ++b) {
+          if (group[a] == group[b] && uncut_motion_[a] != uncut_motion_[b]) {
+            throw Error(
+                fmt::format("flow: blocks '{}' and '{}' are one overset group but move differently",
+                            uncut.blocks[a].name(), uncut.blocks[b].name()));
+          }
+        }
       }
     } else {
       moving_.clear();  // the whole grid moves: one rigid motion, no re-assembly
+      motion_points_.clear();
     }
   }
   projection_ =
@@ -188,14 +210,65 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   stages_.add("pressure", [this] { solve_pressure(); });
 }
 
+void FlowSolver::set_motions(std::size_t grid_blocks) {
+  const auto n = static_cast<int>(grid_blocks);
+  motions_.assign(1, settings_.motion);
+  block_motion_.assign(grid_blocks, -1);
+  const auto check = [n](int b) {
+    if (b < 0 || b >= n)
+      throw Error(fmt::format("flow: moving block {} is not a block of the grid", b));
+  };
+  if (settings_.motion.moving()) {
+    if (settings_.moving_blocks.empty()) block_motion_.assign(grid_blocks, 0);
+    for (const int b : settings_.moving_blocks) {
+      check(b);
+      block_motion_[static_cast<std::size_t>(b)] = 0;
+    }
+  }
+  for (const FlowSettings::BlockMotion& more : settings_.more_motions) {
+    if (settings_.motion.moving() && settings_.moving_blocks.empty()) {
+      throw Error(
+          "flow: [flow.motion] moves every block, so no other motion can move some of them "
+          "(name its blocks in [flow.motion] blocks)");
+    }
+    motions_.push_back(more.motion);
+    const int k = static_cast<int>(motions_.size()) - 1;
+    for (const int b : more.blocks) {
+      check(b);
+      if (block_motion_[static_cast<std::size_t>(b)] >= 0)
+        throw Error(fmt::format("flow: grid block {} is moved by two motions", b));
+      if (more.motion.moving()) block_motion_[static_cast<std::size_t>(b)] = k;
+    }
+  }
+}
+
 void FlowSolver::place_grid(double t) {
-  if (!settings_.motion.moving()) return;
-  const GridMotion& m = settings_.motion;
-  geo_.place(m.rotation(t), m.centre, m.origin(t), moving_.empty() ? nullptr : &moving_);
-  for (std::size_t q = 0; q < geo_.layout().size(); ++q) {
-    const Eigen::Vector3d v = moving_.empty() || moving_[q] != 0
-                                  ? m.point_velocity(geo_.point(q), t)
-                                  : Eigen::Vector3d::Zero();
+  if (xdot_[0].empty()) return;
+  const std::size_t n = geo_.layout().size();
+  std::vector<RigidPose> poses;
+  for (std::size_t k = 0; k < motions_.size(); ++k) {
+    const GridMotion& m = motions_[k];
+    poses.push_back(m.moving() ? m.pose(t) : RigidPose{});
+    if (!m.moving()) continue;
+    if (moving_.empty()) {  // the whole grid, with this motion
+      geo_.place(poses[k].rotation, m.centre, poses[k].origin);
+    } else if (std::find(motion_points_[k].begin(), motion_points_[k].end(), 1) !=
+               motion_points_[k].end()) {
+      geo_.place(poses[k].rotation, m.centre, poses[k].origin, &motion_points_[k]);
+    }
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    int k = block_motion_.empty() ? -1 : block_motion_.front();  // the whole grid's motion
+    if (!moving_.empty()) {
+      k = -1;
+      for (std::size_t m = 0; m < motion_points_.size() && k < 0; ++m)
+        if (motion_points_[m][q] != 0) k = static_cast<int>(m);
+    }
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    if (k >= 0) {
+      const RigidPose& p = poses[static_cast<std::size_t>(k)];
+      v = p.velocity + p.angular_velocity.cross(geo_.point(q) - p.origin);
+    }
     for (std::size_t c = 0; c < 3; ++c) xdot_[c][q] = v[static_cast<int>(c)];
   }
 }
@@ -493,9 +566,10 @@ StepReport FlowSolver::step(double dt_limit) {
     inputs_.bdf = {(1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)};
   }
   inputs_.time = time_ + dt;
-  if (settings_.motion.driver) {
+  for (const GridMotion& m : motions_) {  // in order: a frame after the body it hangs on
+    if (!m.driver) continue;
     auto timed = timers_.scope("body motion");
-    settings_.motion.driver->advance(inputs_.time);
+    m.driver->advance(inputs_.time);
   }
   place_grid(inputs_.time);
   if (!moving_.empty()) {

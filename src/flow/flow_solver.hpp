@@ -48,8 +48,12 @@ class MotionDriver {
   /// The pose at time t, which must be the last time advance() reached (or the start time
   /// before the first step): a computed motion is not known at other times.
   virtual RigidPose pose(double t) const = 0;
-  /// Whether the motion may rotate the blocks (a free rotational degree of freedom).
-  virtual bool rotates() const = 0;
+  /// Whether a plane of unit normal n (grid axes as built) keeps its normal under the motion
+  /// (rotations about n only): a symmetry plane it carries must.
+  virtual bool keeps_normal(const Eigen::Vector3d& n) const = 0;
+  /// Whether pose() answers for any time (a motion known in advance): the lagged assembly may
+  /// then foresee the next step's positions.
+  virtual bool function_of_time() const { return false; }
 };
 
 /// A rigid motion of the whole grid, or of its moving blocks (docs/numerics.md, moving grids).
@@ -64,7 +68,22 @@ struct GridMotion {
   std::shared_ptr<MotionDriver> driver;  ///< a computed motion (V and omega then unused)
   bool moving() const { return driver || !velocity.isZero(0.0) || !angular_velocity.isZero(0.0); }
   /// Whether the positions are a function of time alone (not computed as the run goes).
-  bool prescribed() const { return !driver; }
+  bool prescribed() const { return !driver || driver->function_of_time(); }
+  /// The pose at time t (origin: where the centre c0 is).
+  RigidPose pose(double t) const {
+    if (driver) return driver->pose(t);
+    RigidPose q;
+    q.rotation = rotation(t);
+    q.origin = origin(t);
+    q.velocity = velocity;
+    q.angular_velocity = angular_velocity;
+    return q;
+  }
+  /// Whether a plane of unit normal n that the motion carries keeps its normal.
+  bool keeps_normal(const Eigen::Vector3d& n) const {
+    if (driver) return driver->keeps_normal(n);
+    return angular_velocity.cross(n).norm() <= 1e-12 * angular_velocity.norm();
+  }
   Eigen::Matrix3d rotation(double t) const;
   Eigen::Vector3d origin(double t) const {
     return driver ? driver->pose(t).origin : Eigen::Vector3d(centre + velocity * t);
@@ -113,6 +132,13 @@ struct FlowSettings {
   /// to others need overset grids (assembled again at every step's positions) and may carry
   /// only walls and overset boundaries.
   std::vector<int> moving_blocks;
+  /// Further rigid motions, each of its own blocks (overset grids: they move relative to each
+  /// other and to `motion`'s), e.g. a rudder grid turning on a hull that the flow moves.
+  struct BlockMotion {
+    GridMotion motion;
+    std::vector<int> blocks;  ///< grid block indices
+  };
+  std::vector<BlockMotion> more_motions;
   /// Overset grids (used when some block has an Overset patch).
   OversetSettings overset;
   LinearSolverSettings momentum{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
@@ -212,7 +238,15 @@ class FlowSolver {
   const FlowSettings& settings() const { return settings_; }
   /// Where a point of grid block `block` as built is now (the identity on a static grid).
   Eigen::Vector3d moved(const Eigen::Vector3d& x0, int block = 0) const {
-    return moves(block) ? settings_.motion.position(x0, time_) : x0;
+    const int k = motion_of(block);
+    return k >= 0 ? motions_[static_cast<std::size_t>(k)].position(x0, time_) : x0;
+  }
+  /// The motion (0: settings().motion, k: more_motions[k - 1]) that moves grid block `block`,
+  /// or -1 when it rests.
+  int motion_of(int block) const {
+    return block >= 0 && block < static_cast<int>(block_motion_.size())
+               ? block_motion_[static_cast<std::size_t>(block)]
+               : -1;
   }
   /// The block of the user's grid that grid block `block` was cut from (Distribution::origin;
   /// `block` itself when nothing was cut). Overset priorities and groups refer to those.
@@ -220,12 +254,7 @@ class FlowSolver {
     return origin_.empty() ? block : origin_[static_cast<std::size_t>(block)].block;
   }
   /// Whether the motion moves grid block `block`.
-  bool moves(int block) const {
-    if (!settings_.motion.moving()) return false;
-    if (settings_.moving_blocks.empty()) return true;
-    return std::find(settings_.moving_blocks.begin(), settings_.moving_blocks.end(), block) !=
-           settings_.moving_blocks.end();
-  }
+  bool moves(int block) const { return motion_of(block) >= 0; }
   /// A stage's residual for this outer iteration, relative to its first outer iteration of
   /// the step (like the momentum residual): the outer iterations stop only when every
   /// reported residual is below the outer tolerance as well.
@@ -267,10 +296,17 @@ class FlowSolver {
   /// and per stored point whether it moves.
   grid::Grid built_, placed_;
   std::vector<char> moving_;
+  /// Every motion (settings_.motion, then more_motions), the motion of each grid block (-1:
+  /// rests), and with relative motion the stored points of each motion.
+  std::vector<GridMotion> motions_;
+  std::vector<int> block_motion_;
+  std::vector<std::vector<char>> motion_points_;
+  /// Sets motions_ and block_motion_ from the settings (the constructor's first step).
+  void set_motions(std::size_t grid_blocks);
   /// The blocks cut for the ranks (Distribution): the overset assembly works on the uncut grid
   /// (built_, placed_, ahead_), each of whose blocks moves when its pieces move.
   std::vector<grid::BlockOrigin> origin_;
-  std::vector<char> uncut_moves_;
+  std::vector<int> uncut_motion_;  ///< the motion of each uncut block (-1: rests)
   /// Lagged assembly (relative motion with [flow.overset] lagged): the assembler in its own
   /// thread, the grid placed at the time it assembles for, that time.
   std::unique_ptr<overset::LaggedAssembler> lagged_;

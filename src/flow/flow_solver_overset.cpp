@@ -12,9 +12,9 @@
 namespace carena::flow {
 
 void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
-  const GridMotion& m = settings_.motion;
   for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
-    if (uncut_moves_[gb] == 0) continue;
+    if (uncut_motion_[gb] < 0) continue;
+    const GridMotion& m = motions_[static_cast<std::size_t>(uncut_motion_[gb])];
     const grid::Block& from = built_.blocks[gb];
     grid::Block& b = to.blocks[gb];
     for (std::size_t p = 0; p < from.size(); ++p) {

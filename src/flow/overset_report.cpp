@@ -74,6 +74,14 @@ void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribu
       moving.push_back(static_cast<int>(gb));
   }
   settings.moving_blocks = moving;
+  for (FlowSettings::BlockMotion& more : settings.more_motions) {
+    std::vector<int> pieces;
+    for (std::size_t gb = 0; gb < origin.size(); ++gb) {
+      if (std::find(more.blocks.begin(), more.blocks.end(), origin[gb].block) != more.blocks.end())
+        pieces.push_back(static_cast<int>(gb));
+    }
+    more.blocks = pieces;
+  }
   dist.uncut = std::move(uncut);
   dist.origin = std::move(origin);
   log().info(

@@ -21,6 +21,9 @@ struct WallLoadsSpec {
   /// with the grid (a body-fixed point).
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double rho = 1.0;  ///< density (p and nu are kinematic)
+  /// The centre is given where it is now (a body's rotation centre whose walls sit on blocks of
+  /// several motions, a rudder's on a hull), instead of moving with each wall's block.
+  bool centre_is_current = false;
 };
 
 /// Loads on the body (force of the fluid on the walls), summed over the chosen patches. Throws

@@ -26,6 +26,27 @@ add_test(NAME flow.generated_ogrid_runs
 set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "done in" ENVIRONMENT "${_flow_env}")
 
+# Frames of the body hierarchy ([[flow.frame]]) against the same motions reached otherwise.
+add_test(NAME flow.frames_move_grids_as_their_parents
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames.sh $<TARGET_FILE:carena>
+    ${CMAKE_CURRENT_SOURCE_DIR}/cases ${PROJECT_BINARY_DIR}/test-output/frames)
+set_tests_properties(flow.frames_move_grids_as_their_parents PROPERTIES LABELS regression
+  TIMEOUT 300 PASS_REGULAR_EXPRESSION "frames match" ENVIRONMENT "${_flow_env}")
+add_test(NAME flow.frame_on_a_missing_body_is_refused
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    --set flow.body.enabled=false)
+set_tests_properties(flow.frame_on_a_missing_body_is_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "flow.frame.parent': there is no \\[flow.body\\]"
+  ENVIRONMENT "${_flow_env}")
+add_test(NAME flow.frame_block_moved_twice_is_refused
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    "--set=flow.motion.blocks=[\"upper\", \"lower\"]")
+set_tests_properties(flow.frame_block_moved_twice_is_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "block 'lower' already moves with \\[flow.motion\\] or a frame"
+  ENVIRONMENT "${_flow_env}")
+
 # [flow.body] input errors name the key and what was expected (before any step runs).
 foreach(_bad "free=[]|flow.body.free': no degree of freedom is free"
              "patches=[\"imin\"]|flow.body.patches': 'imin' is not a patch with a \\[\\[flow.boundary\\]\\] of kind wall"
