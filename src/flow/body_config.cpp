@@ -178,7 +178,14 @@ std::vector<FlowSettings::BlockMotion> read_frames(Case& config, const FlowCaseS
     return -1;
   };
   std::vector<std::string> taken = spec.moving_blocks;
-  for (const Section& f : config.list("flow.frame")) {
+  const std::vector<Section> frames = config.list("flow.frame");
+  if (!frames.empty() && spec.settings.motion.moving() && spec.moving_blocks.empty()) {
+    config.section("flow.motion")
+        .fail("blocks",
+              "the motion moves every block, so no [[flow.frame]] can carry some of "
+              "them: name its blocks");
+  }
+  for (const Section& f : frames) {
     FlowSettings::BlockMotion m;
     AxisLaw law;
     const auto p = f.reals("point"), a = f.reals("axis");
@@ -203,7 +210,10 @@ std::vector<FlowSettings::BlockMotion> read_frames(Case& config, const FlowCaseS
       if (on) on_body.push_back(name);
     }
     GridMotion parent;
-    if (on) parent = spec.settings.motion;
+    if (on) {
+      parent = spec.settings.motion;
+      m.parent = 0;
+    }
     m.motion.centre = law.point;
     m.motion.driver = std::make_shared<FrameMotion>(f.string("name"), parent, law);
     state_text += fmt::format(" frame {} {} {} {} {} {} {} {} {} {}", on ? 1 : 0, law.point.x(),

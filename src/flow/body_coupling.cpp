@@ -63,10 +63,15 @@ RigidPose BodyCoupling::pose(double t) const {
 
 bool BodyCoupling::keeps_normal(const Eigen::Vector3d& n) const {
   // every axis the body may turn about (a free rotation, or an initial rate) parallel to n
+  // (an initial angle tilts the axes of the others, so it counts as a turn about its own), and
+  // no translation along n (the plane would leave its place)
   const auto& free = system_.body(0).free();
   for (int i = 0; i < 3; ++i) {
-    if (!free[static_cast<std::size_t>(3 + i)] && spec_.initial.nu[3 + i] == 0.0) continue;
-    if (Eigen::Vector3d::Unit(i).cross(n).norm() > 1e-12) return false;
+    const auto r = static_cast<std::size_t>(3 + i), t = static_cast<std::size_t>(i);
+    if (free[r] || spec_.initial.nu[3 + i] != 0.0 || spec_.initial.eta[3 + i] != 0.0) {
+      if (Eigen::Vector3d::Unit(i).cross(n).norm() > 1e-12) return false;
+    }
+    if ((free[t] || spec_.initial.nu[i] != 0.0) && std::abs(n[i]) > 1e-12) return false;
   }
   return true;
 }

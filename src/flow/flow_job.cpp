@@ -115,6 +115,15 @@ class FlowJob : public Job {
         std::array<int, 3> parts{1, 1, 1};
         parts[static_cast<std::size_t>(longest)] = group.size;
         grid_ = grid::split_block(b, parts);
+        // the lone block's motion goes to all its pieces
+        const auto pieces = [this](std::vector<int>& blocks) {
+          if (blocks.empty()) return;
+          blocks.clear();
+          for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb)
+            blocks.push_back(static_cast<int>(gb));
+        };
+        pieces(spec_.settings.moving_blocks);
+        for (auto& more : spec_.settings.more_motions) pieces(more.blocks);
       }
       decomposition_ = parallel::decompose(grid_, group.size);
       dist.comm = MPI_COMM_WORLD;

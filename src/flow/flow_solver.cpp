@@ -81,9 +81,12 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       // again every step as the velocity changes.
       for (const auto& bc : bcs_.conditions()) {
         if (bc.kind == grid::BoundaryKind::FarField) {
-          throw Error("flow: a body moved by the flow carries every block, far field '" + bc.patch +
-                      "' included, whose inflow and outflow parts would change with the body's "
-                      "velocity; give the body its own overset grid inside a resting background");
+          throw Error(
+              "flow: a computed motion (a body moved by the flow, or a frame) carries "
+              "every block, far field '" +
+              bc.patch +
+              "' included, whose inflow and outflow parts would change with its "
+              "velocity; give it its own overset grid inside a resting background");
         }
       }
     }

@@ -48,8 +48,8 @@ class MotionDriver {
   /// The pose at time t, which must be the last time advance() reached (or the start time
   /// before the first step): a computed motion is not known at other times.
   virtual RigidPose pose(double t) const = 0;
-  /// Whether a plane of unit normal n (grid axes as built) keeps its normal under the motion
-  /// (rotations about n only): a symmetry plane it carries must.
+  /// Whether a plane of unit normal n (grid axes as built) stays where it is under the motion
+  /// (rotations about n, translations within the plane): a symmetry plane it carries must.
   virtual bool keeps_normal(const Eigen::Vector3d& n) const = 0;
   /// Whether pose() answers for any time (a motion known in advance): the lagged assembly may
   /// then foresee the next step's positions.
@@ -79,10 +79,11 @@ struct GridMotion {
     q.angular_velocity = angular_velocity;
     return q;
   }
-  /// Whether a plane of unit normal n that the motion carries keeps its normal.
+  /// Whether a plane of unit normal n that the motion carries stays in its plane.
   bool keeps_normal(const Eigen::Vector3d& n) const {
     if (driver) return driver->keeps_normal(n);
-    return angular_velocity.cross(n).norm() <= 1e-12 * angular_velocity.norm();
+    return angular_velocity.cross(n).norm() <= 1e-12 * angular_velocity.norm() &&
+           std::abs(velocity.dot(n)) <= 1e-12 * velocity.norm();
   }
   Eigen::Matrix3d rotation(double t) const;
   Eigen::Vector3d origin(double t) const {
@@ -137,6 +138,9 @@ struct FlowSettings {
   struct BlockMotion {
     GridMotion motion;
     std::vector<int> blocks;  ///< grid block indices
+    /// The motion this one hangs on (0: `motion`, k: more_motions[k - 1]; -1: the inertial
+    /// frame): a moment centre of its walls moves with that root's blocks.
+    int parent = -1;
   };
   std::vector<BlockMotion> more_motions;
   /// Overset grids (used when some block has an Overset patch).
@@ -240,6 +244,16 @@ class FlowSolver {
   Eigen::Vector3d moved(const Eigen::Vector3d& x0, int block = 0) const {
     const int k = motion_of(block);
     return k >= 0 ? motions_[static_cast<std::size_t>(k)].position(x0, time_) : x0;
+  }
+  /// Where a point of the body that grid block `block` belongs to (its motion's root: a frame on
+  /// a body belongs to the body) is now: a moment centre for walls of several motions.
+  Eigen::Vector3d moved_with_root(const Eigen::Vector3d& x0, int block) const {
+    int k = motion_of(block);
+    while (k > 0 && settings_.more_motions[static_cast<std::size_t>(k - 1)].parent >= 0)
+      k = settings_.more_motions[static_cast<std::size_t>(k - 1)].parent;
+    return k >= 0 && motions_[static_cast<std::size_t>(k)].moving()
+               ? motions_[static_cast<std::size_t>(k)].position(x0, time_)
+               : x0;
   }
   /// The motion (0: settings().motion, k: more_motions[k - 1]) that moves grid block `block`,
   /// or -1 when it rests.

@@ -193,10 +193,11 @@ forces::Loads wall_loads(const FlowSolver& solver, const grid::Grid& grid,
   for (std::size_t m = 0; m < walls.size(); ++m) {
     if (!walls[m].chosen) continue;
     // the moment centre moves with the body whose wall this is
-    total += forces::integrate(
-        walls[m].nodes, walls[m].sign,
-        spec.centre_is_current ? spec.centre : solver.moved(spec.centre, walls[m].grid_block),
-        weights[m]);
+    total += forces::integrate(walls[m].nodes, walls[m].sign,
+                               spec.centre_is_current
+                                   ? spec.centre
+                                   : solver.moved_with_root(spec.centre, walls[m].grid_block),
+                               weights[m]);
   }
   // Over the ranks (collective): each holds its own blocks' walls.
   for (Eigen::Vector3d* v :

@@ -18,7 +18,7 @@ namespace carena::flow {
 struct WallLoadsSpec {
   std::vector<std::string> patches;  ///< wall patch names; empty: every wall patch
   /// Moment reference point, where it is when the block is as built: on a moving grid it moves
-  /// with the grid (a body-fixed point).
+  /// with the grid (a body-fixed point), for a wall on a frame with the body the frame hangs on.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double rho = 1.0;  ///< density (p and nu are kinematic)
   /// The centre is given where it is now (a body's rotation centre whose walls sit on blocks of

@@ -8,7 +8,7 @@ endif()
 carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_unit.cpp mms_solution.cpp
   test_scalar_positivity.cpp
   test_wall_loads.cpp test_open_boundaries.cpp test_moving_grid.cpp test_multiblock.cpp
-  test_overset_flow.cpp
+  test_overset_flow.cpp test_frame_motion.cpp
   PARTS core grid parallel io forces overset motion flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp
   PARTS core grid parallel io forces overset motion flow TIMEOUT 900)
@@ -38,6 +38,13 @@ add_test(NAME flow.frame_on_a_missing_body_is_refused
     --set flow.body.enabled=false)
 set_tests_properties(flow.frame_on_a_missing_body_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "flow.frame.parent': there is no \\[flow.body\\]"
+  ENVIRONMENT "${_flow_env}")
+add_test(NAME flow.frame_beside_a_motion_of_every_block_is_refused
+  COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_orbit.toml
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    "--set=flow.motion.velocity=[1.0, 0.0, 0.0]")
+set_tests_properties(flow.frame_beside_a_motion_of_every_block_is_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "flow.motion.blocks': the motion moves every block"
   ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.frame_block_moved_twice_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml

@@ -6,8 +6,13 @@
 #     forces.csv bit for bit (the same poses, the same lagged assemblies);
 #  2. twin cylinders moved by the flow as one body, the lower O-grid on a frame of the body that
 #     does not turn (cases/frame_twin_body.toml), against the body carrying both O-grids
-#     itself: bodies.csv (motion and loads) to 1e-9 of each column's largest value (the poses
-#     are composed in another order, so round-off may differ).
+#     itself: bodies.csv (motion and loads) to 1e-3 of each column's largest value. The poses
+#     are composed in another order, and round-off can flip an overset donor choice that is a
+#     tie: on one process the two runs agree in every digit written, on 2 ranks they part at
+#     the tenth digit on step 4 and by 1.9e-4 after 30 steps. A wrong composition (the parent's
+#     rotation left out of the frame's velocity) is 2.9 off;
+#  3. the same twin with the frame turning at 0.5 rad/s: the moment of [flow.forces] (its centre
+#     moves with the body the frame hangs on) equals the body's fluid moment in bodies.csv.
 # usage: frames.sh CARENA CASES_FOLDER OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 cases=$2 out=$3
@@ -24,7 +29,7 @@ echo "a frame on the inertial frame: the prescribed rotation's forces, bit for b
 sed -e '/^\[\[flow.frame\]\]/,/^point = /d' \
   -e 's/^blocks = \["upper"\]/blocks = ["upper", "lower"]/' "$cases/frame_twin_body.toml" \
   > "$out/twin_direct.toml"
-! grep -q "flow.frame" "$out/twin_direct.toml"
+if grep -q "^\[\[flow.frame\]\]" "$out/twin_direct.toml"; then echo "the frame was not removed"; exit 1; fi
 "$carena" run "$out/twin_direct.toml" -o "$out/twin_direct" --overwrite > "$out/twin_direct.log" 2>&1
 python3 - "$out/twin/bodies.csv" "$out/twin_direct/bodies.csv" <<'PY'
 import csv, sys
@@ -43,6 +48,24 @@ for c in range(2, len(head)):
 yaw = max(abs(r[7]) for r in a)
 assert yaw > 0.05, f"the body hardly turned ({yaw} rad): the test would not see the frame's pose"
 print(f"a frame on a body: the body's motion and loads as carrying both grids, to {worst:.2e}")
-assert worst <= 1e-9, "the frame moves its grid otherwise than the body would"
+assert worst <= 1e-3, "the frame moves its grid otherwise than the body would"
+PY
+sed -e 's/^point = \[0.0, -1.5, 0.0\].*/&\nrate = 0.5/' "$cases/frame_twin_body.toml" > "$out/twin_turning.toml"
+grep -q "^rate = 0.5" "$out/twin_turning.toml"
+"$carena" run "$out/twin_turning.toml" -o "$out/twin_turning" --overwrite > "$out/twin_turning.log" 2>&1
+python3 - "$out/twin_turning/forces.csv" "$out/twin_turning/bodies.csv" <<'PY'
+import csv, sys
+def rows(f):
+    with open(f) as h:
+        return [[float(v) for v in x] for x in list(csv.reader(h))[1:]]
+forces, bodies = rows(sys.argv[1]), rows(sys.argv[2])
+assert len(forces) == len(bodies) == 30
+# forces.csv: step, t, pressure F (3), M (3), viscous F (3), M (3); bodies.csv: step, t, eta,
+# nu, fluid F (3), M (3)
+mz = [f[7] + f[13] for f in forces]
+scale = max(abs(b[19]) for b in bodies)
+worst = max(abs(m - b[19]) for m, b in zip(mz, bodies)) / scale
+print(f"a turning frame on the body: [flow.forces] Mz as the body's, to {worst:.2e}")
+assert worst <= 1e-8, "the moment centre of the frame's walls is not the body's"
 print("frames match")
 PY
