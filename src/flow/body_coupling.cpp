@@ -67,7 +67,7 @@ bool BodyCoupling::keeps_normal(const Eigen::Vector3d& n) const {
   // no translation along n (the plane would leave its place)
   const auto& free = system_.body(0).free();
   for (int i = 0; i < 3; ++i) {
-    const auto r = static_cast<std::size_t>(3 + i), t = static_cast<std::size_t>(i);
+    const auto t = static_cast<std::size_t>(i), r = t + 3;
     if (free[r] || spec_.initial.nu[3 + i] != 0.0 || spec_.initial.eta[3 + i] != 0.0) {
       if (Eigen::Vector3d::Unit(i).cross(n).norm() > 1e-12) return false;
     }

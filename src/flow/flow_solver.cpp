@@ -175,9 +175,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       placed_ = uncut;
       uncut_motion_.assign(uncut.blocks.size(), -1);
       for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
-        if (moves(static_cast<int>(gb)))
+        if (moves(static_cast<int>(gb))) {
           uncut_motion_[static_cast<std::size_t>(uncut_block(static_cast<int>(gb)))] =
               motion_of(static_cast<int>(gb));
+        }
       }
       for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) {
         if (motion_of(static_cast<int>(gb)) !=

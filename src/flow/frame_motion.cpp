@@ -18,7 +18,7 @@ double AxisLaw::rate_at(double t) const {
 }
 
 FrameMotion::FrameMotion(std::string name, GridMotion parent, AxisLaw law)
-    : name_(std::move(name)), parent_(std::move(parent)), law_(law) {
+    : name_(std::move(name)), parent_(std::move(parent)), law_(std::move(law)) {
   if (!(law_.axis.norm() > 0.0)) throw Error("flow: frame '" + name_ + "' has a zero axis");
   law_.axis.normalize();
 }
