@@ -97,33 +97,7 @@ class FlowJob : public Job {
       if (has_overset_patches(grid_)) {
         cut_for_ranks(grid_, spec_.settings, group.size, dist);
       } else if (grid_.blocks.size() == 1 && spec_.split == std::array<int, 3>{1, 1, 1}) {
-        const grid::Block& b = grid_.blocks[0];
-        int longest = -1;
-        for (int d = 0; d < 3; ++d) {
-          bool periodic = false;
-          for (const auto& p : b.patches()) {
-            periodic = periodic || (p.kind == grid::BoundaryKind::Periodic &&
-                                    grid::face_direction(p.face) == d);
-          }
-          if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
-        }
-        if (longest < 0) {
-          throw Error(
-              "flow: the block is periodic in every direction; flow.grid.split cannot "
-              "cut it for the ranks");
-        }
-        std::array<int, 3> parts{1, 1, 1};
-        parts[static_cast<std::size_t>(longest)] = group.size;
-        grid_ = grid::split_block(b, parts);
-        // the lone block's motion goes to all its pieces
-        const auto pieces = [this](std::vector<int>& blocks) {
-          if (blocks.empty()) return;
-          blocks.clear();
-          for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb)
-            blocks.push_back(static_cast<int>(gb));
-        };
-        pieces(spec_.settings.moving_blocks);
-        for (auto& more : spec_.settings.more_motions) pieces(more.blocks);
+        cut_lone_block_for_ranks(grid_, spec_.settings, group.size);
       }
       decomposition_ = parallel::decompose(grid_, group.size);
       dist.comm = MPI_COMM_WORLD;
@@ -356,28 +330,10 @@ class FlowJob : public Job {
       history_f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
     if (writer_) {
       for (const char* csv : {"residuals.csv", "forces.csv", "bodies.csv"})
-        cut_history(ctx.output / csv, solver_->steps());
+        io::cut_history(ctx.output / csv, solver_->steps());
     }
     log().info("resuming at step {} (t = {}) from {}", solver_->steps(), solver_->time(),
                ck->source().string());
-  }
-
-  /// Keeps the header and the rows of steps up to `last` (first column) of a CSV history.
-  static void cut_history(const fs::path& file, long last) {
-    if (!fs::exists(file)) return;
-    std::ifstream in(file);
-    std::string line, kept;
-    bool header = true;
-    while (std::getline(in, line)) {
-      if (header ||
-          (!line.empty() && std::stod(line.substr(0, line.find(','))) <= static_cast<double>(last)))
-        kept += line + "\n";
-      header = false;
-    }
-    in.close();
-    const fs::path tmp = file.string() + ".tmp";
-    std::ofstream(tmp, std::ios::trunc) << kept;
-    fs::rename(tmp, file);
   }
 
   /// The per-point fields of the output: velocity, pressure, then the turbulence model's.

@@ -317,6 +317,10 @@ class FlowSolver {
   std::vector<std::vector<char>> motion_points_;
   /// Sets motions_ and block_motion_ from the settings (the constructor's first step).
   void set_motions(std::size_t grid_blocks);
+  /// Refuses what a computed motion or a further motion cannot carry: far fields when one
+  /// computed motion moves the whole grid (`whole_grid`), symmetry planes that would leave
+  /// their plane.
+  void check_motions(bool whole_grid);
   /// The blocks cut for the ranks (Distribution): the overset assembly works on the uncut grid
   /// (built_, placed_, ahead_), each of whose blocks moves when its pieces move.
   std::vector<grid::BlockOrigin> origin_;

@@ -90,6 +90,35 @@ void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribu
       ranks, cuts, grid.blocks.size(), dist.uncut->blocks.size());
 }
 
+void cut_lone_block_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks) {
+  const grid::Block& b = grid.blocks.at(0);
+  int longest = -1;
+  for (int d = 0; d < 3; ++d) {
+    bool periodic = false;
+    for (const auto& p : b.patches()) {
+      periodic =
+          periodic || (p.kind == grid::BoundaryKind::Periodic && grid::face_direction(p.face) == d);
+    }
+    if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
+  }
+  if (longest < 0) {
+    throw Error(
+        "flow: the block is periodic in every direction; flow.grid.split cannot "
+        "cut it for the ranks");
+  }
+  std::array<int, 3> parts{1, 1, 1};
+  parts[static_cast<std::size_t>(longest)] = ranks;
+  grid = grid::split_block(b, parts);
+  // the lone block's motions go to all its pieces
+  const auto pieces = [&grid](std::vector<int>& blocks) {
+    if (blocks.empty()) return;
+    blocks.clear();
+    for (std::size_t gb = 0; gb < grid.blocks.size(); ++gb) blocks.push_back(static_cast<int>(gb));
+  };
+  pieces(settings.moving_blocks);
+  for (auto& more : settings.more_motions) pieces(more.blocks);
+}
+
 std::string overset_state_text(const FlowSettings& f, const grid::Grid& grid) {
   const OversetSettings& o = f.overset;
   std::string text = fmt::format(" overset {} {} {}", o.assembly.fringe_depth,

@@ -34,6 +34,9 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 /// keeps working on the uncut grid) and the moving blocks renumbered onto their pieces. Logs
 /// what it cut; leaves everything as it is when the blocks balance already.
 void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist);
+/// A grid of one block (not overset) under mpirun: the block cut into one part per rank along
+/// its longest direction that is not periodic; the motions that moved it move every part.
+void cut_lone_block_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks);
 
 std::string overset_state_text(const FlowSettings& settings, const grid::Grid& grid);
 

@@ -31,4 +31,21 @@ void CsvWriter::row(const std::vector<double>& values) {
   out_.flush();
 }
 
+void cut_history(const std::filesystem::path& file, long last) {
+  if (!std::filesystem::exists(file)) return;
+  std::ifstream in(file);
+  std::string line, kept;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header ||
+        (!line.empty() && std::stod(line.substr(0, line.find(','))) <= static_cast<double>(last)))
+      kept += line + "\n";
+    header = false;
+  }
+  in.close();
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  std::ofstream(tmp, std::ios::trunc) << kept;
+  std::filesystem::rename(tmp, file);
+}
+
 }  // namespace carena::io

@@ -26,4 +26,9 @@ class CsvWriter {
   std::ofstream out_;
 };
 
+/// Keeps the header and the rows whose first column (the step) is at most `last` of a CSV
+/// history, rewritten through a temporary file (a resumed run drops the rows written after its
+/// checkpoint). Nothing happens when the file does not exist.
+void cut_history(const std::filesystem::path& file, long last);
+
 }  // namespace carena::io
