@@ -34,21 +34,21 @@ set_tests_properties(flow.frames_move_grids_as_their_parents PROPERTIES LABELS r
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "frames match" ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.frame_on_a_missing_body_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_on_a_missing_body_is_refused --overwrite
     --set flow.body.enabled=false)
 set_tests_properties(flow.frame_on_a_missing_body_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "flow.frame.parent': there is no \\[flow.body\\]"
   ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.frame_beside_a_motion_of_every_block_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_orbit.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_beside_a_motion_of_every_block_is_refused --overwrite
     "--set=flow.motion.velocity=[1.0, 0.0, 0.0]")
 set_tests_properties(flow.frame_beside_a_motion_of_every_block_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "flow.motion.blocks': the motion moves every block"
   ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.frame_block_moved_twice_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/frame_input_error --overwrite
+    --output ${PROJECT_BINARY_DIR}/test-output/frame_block_moved_twice_is_refused --overwrite
     "--set=flow.motion.blocks=[\"upper\", \"lower\"]")
 set_tests_properties(flow.frame_block_moved_twice_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "block 'lower' already moves with \\[flow.motion\\] or a frame"
@@ -64,27 +64,27 @@ foreach(_bad "free=[]|flow.body.free': no degree of freedom is free"
   string(REGEX REPLACE "[^a-z_]" "" _name "${_set}")
   add_test(NAME flow.body_input_error_${_name}
     COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
-      --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+      --output ${PROJECT_BINARY_DIR}/test-output/body_input_error_${_name} --overwrite
       --set flow.body.${_set})
   set_tests_properties(flow.body_input_error_${_name} PROPERTIES LABELS unit WILL_FAIL FALSE
     PASS_REGULAR_EXPRESSION "${_expect}" ENVIRONMENT "${_flow_env}")
 endforeach()
 add_test(NAME flow.body_needs_a_fixed_time_step
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite --set flow.cfl=0.5)
+    --output ${PROJECT_BINARY_DIR}/test-output/body_needs_a_fixed_time_step --overwrite --set flow.cfl=0.5)
 set_tests_properties(flow.body_needs_a_fixed_time_step PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "flow.cfl': a body moved by the flow needs a fixed dt"
   ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.body_carrying_far_fields_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+    --output ${PROJECT_BINARY_DIR}/test-output/body_carrying_far_fields_is_refused --overwrite
     "--set=flow.motion.blocks=[\"cylinder\", \"background\"]")
 set_tests_properties(flow.body_carrying_far_fields_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "carries every block, far field 'imin' included"
   ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.body_and_prescribed_motion_exclude_each_other
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/restart_overset_body.toml
-    --output ${PROJECT_BINARY_DIR}/test-output/body_input_error --overwrite
+    --output ${PROJECT_BINARY_DIR}/test-output/body_and_prescribed_motion_exclude_each_other --overwrite
     --set flow.motion.velocity=[1,0,0])
 set_tests_properties(flow.body_and_prescribed_motion_exclude_each_other PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "flow.motion.velocity': a prescribed motion and \\[flow.body\\] exclude each other"
