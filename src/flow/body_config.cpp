@@ -98,7 +98,6 @@ std::shared_ptr<BodyCoupling> read_body(Case& config, const FlowCaseSpec& spec) 
   Section s = config.section("flow.body");
   if (!s.boolean("enabled")) return nullptr;
   BodySpec b;
-  b.enabled = true;
   b.name = s.string("name");
   b.patches = s.strings("patches");
   if (b.patches.empty()) s.fail("patches", "name the wall patches whose loads move the body");

@@ -76,11 +76,6 @@ bool BodyCoupling::keeps_normal(const Eigen::Vector3d& n) const {
   return true;
 }
 
-Eigen::Vector3d BodyCoupling::spring_force() const {
-  const motion::BodyState& s = system_.state(0);
-  return -spec_.stiffness.head<3>().cwiseProduct(s.eta.head<3>());
-}
-
 motion::Vec6 BodyCoupling::body_loads(const motion::BodyState& s) const {
   const Eigen::Matrix3d r = motion::rotation_ship_to_earth(s.eta.tail<3>());
   const Eigen::Vector3d force = fluid_.force() -

@@ -44,7 +44,6 @@
 namespace carena::flow {
 
 struct BodySpec {
-  bool enabled = false;
   std::string name = "body";
   std::vector<std::string> patches;  ///< wall patches whose loads move the body
   double rho = 1.0;                  ///< fluid density [kg/m^3] (pressure is kinematic)
@@ -73,10 +72,9 @@ class BodyCoupling final : public MotionDriver {
   /// acceleration). Collective over the ranks. Returns the largest state change.
   double correct(const FlowSolver& solver, const grid::Grid& grid);
 
-  /// Loads on the body (inertial axes, about the rotation centre where it is now): the fluid's
-  /// from the last start() or correct(), and the springs' and external ones at the state.
+  /// The fluid's loads on the body (inertial axes, about the rotation centre where the grid
+  /// has it) from the last start() or correct().
   const forces::Loads& fluid_loads() const { return fluid_; }
-  Eigen::Vector3d spring_force() const;
   const motion::BodyState& state() const { return system_.state(0); }
   const motion::MotionSystem& system() const { return system_; }
   const BodySpec& spec() const { return spec_; }

@@ -35,8 +35,6 @@ class FrameMotion final : public MotionDriver {
     return (!parent_.moving() || parent_.keeps_normal(n)) && law_.axis.cross(n).norm() <= 1e-12;
   }
   bool function_of_time() const override { return parent_.prescribed(); }
-  const AxisLaw& law() const { return law_; }
-  const std::string& name() const { return name_; }
 
  private:
   std::string name_;
