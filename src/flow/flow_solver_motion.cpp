@@ -52,20 +52,13 @@ void FlowSolver::place_grid(double t) {
     const GridMotion& m = motions_[k];
     poses.push_back(m.moving() ? m.pose(t) : RigidPose{});
     if (!m.moving()) continue;
-    if (moving_.empty()) {  // the whole grid, with this motion
-      geo_.place(poses[k].rotation, m.centre, poses[k].origin);
-    } else if (std::find(motion_points_[k].begin(), motion_points_[k].end(), 1) !=
-               motion_points_[k].end()) {
-      geo_.place(poses[k].rotation, m.centre, poses[k].origin, &motion_points_[k]);
-    }
+    // the whole grid with this motion, or this motion's points
+    geo_.place(poses[k].rotation, m.centre, poses[k].origin,
+               moving_.empty() ? nullptr : &motion_points_[k]);
   }
+  const Layout& lay = geo_.layout();
   for (std::size_t q = 0; q < n; ++q) {
-    int k = block_motion_.empty() ? -1 : block_motion_.front();  // the whole grid's motion
-    if (!moving_.empty()) {
-      k = -1;
-      for (std::size_t m = 0; m < motion_points_.size() && k < 0; ++m)
-        if (motion_points_[m][q] != 0) k = static_cast<int>(m);
-    }
+    const int k = motion_of(lay.grid_block(lay.ijk(q).block));
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     if (k >= 0) {
       const RigidPose& p = poses[static_cast<std::size_t>(k)];

@@ -92,15 +92,7 @@ void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribu
 
 void cut_lone_block_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks) {
   const grid::Block& b = grid.blocks.at(0);
-  int longest = -1;
-  for (int d = 0; d < 3; ++d) {
-    bool periodic = false;
-    for (const auto& p : b.patches()) {
-      periodic =
-          periodic || (p.kind == grid::BoundaryKind::Periodic && grid::face_direction(p.face) == d);
-    }
-    if (!periodic && (longest < 0 || b.dim(d) > b.dim(longest))) longest = d;
-  }
+  const int longest = parallel::cut_direction(b);
   if (longest < 0) {
     throw Error(
         "flow: the block is periodic in every direction; flow.grid.split cannot "

@@ -71,7 +71,8 @@ double scheduled_imbalance(std::vector<double> pieces, int ranks) {
   return total > 0.0 ? *std::max_element(load.begin(), load.end()) * ranks / total : 1.0;
 }
 
-/// The longest direction of a block that may be cut (not periodic), or -1.
+}  // namespace
+
 int cut_direction(const grid::Block& b) {
   int longest = -1;
   for (int d = 0; d < 3; ++d) {
@@ -84,8 +85,6 @@ int cut_direction(const grid::Block& b) {
   }
   return longest;
 }
-
-}  // namespace
 
 std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks, double target) {
   const std::size_t nb = grid.blocks.size();

@@ -25,6 +25,9 @@ struct Decomposition {
 /// Throws carena::Error when there are fewer blocks than ranks.
 Decomposition decompose(const grid::Grid& grid, int ranks);
 
+/// The longest direction of a block that may be cut (not periodic), or -1.
+int cut_direction(const grid::Block& block);
+
 /// Part counts per block (grid::split_grid) with which decompose() spreads the grid over
 /// `ranks` within `target` (the busiest rank's points over the mean): the block with the
 /// largest pieces gets one more part along its longest direction that is not periodic, until
