@@ -1,10 +1,13 @@
 # carena_add_gtest(<name> LABELS <label...> SOURCES <file...> [PARTS <part...>]): one GoogleTest
 # executable, each TEST registered with CTest under the given labels (unit, regression,
-# validation). ENVIRONMENT sets variables for every test. PARTS (e.g. core grid) links only those parts' objects, so one part's tests build
-# while another part is being worked on; without PARTS the whole library is linked.
+# validation). ENVIRONMENT sets variables for every test. PARTS (e.g. core grid) links only those
+# parts' objects, so one part's tests build while another part is being worked on; without PARTS
+# the whole library is linked. COST (about the seconds of the slowest test in the short form)
+# lets `ctest -j` start the long tests first on a fresh build, which has no timings of its own
+# yet; without it they start last, by test number, and the last runs alone.
 include(GoogleTest)
 function(carena_add_gtest name)
-  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES;PARTS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "LABELS;SOURCES;PARTS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   if(T_PARTS)
     list(TRANSFORM T_PARTS PREPEND carena_)
@@ -20,8 +23,15 @@ function(carena_add_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "${T_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
+  # An empty value would swallow the next property's name, so optional ones go in only when set.
+  set(_properties LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  if(T_COST)
+    list(APPEND _properties COST ${T_COST})
+  endif()
+  if(T_ENVIRONMENT)
+    list(APPEND _properties ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${_properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

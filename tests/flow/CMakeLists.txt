@@ -11,11 +11,11 @@ carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_uni
   test_overset_flow.cpp test_frame_motion.cpp
   PARTS core grid parallel io forces overset motion flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset motion flow TIMEOUT 900)
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 900 COST 13)
 carena_add_gtest(test_overset_mms LABELS validation SOURCES test_overset_mms.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800)
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800 COST 45)
 carena_add_gtest(test_flow_scalar LABELS validation SOURCES test_scalar_transport.cpp mms_solution.cpp
-  PARTS core grid parallel io forces overset motion flow)
+  PARTS core grid parallel io forces overset motion flow COST 12)
 carena_add_gtest(test_flow_cavity LABELS validation SOURCES test_cavity.cpp
   PARTS core grid parallel io forces overset motion flow TIMEOUT 3600)
 
@@ -30,7 +30,7 @@ set_tests_properties(flow.generated_ogrid_runs PROPERTIES LABELS regression
 add_test(NAME flow.frames_move_grids_as_their_parents
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames.sh $<TARGET_FILE:carena>
     ${CMAKE_CURRENT_SOURCE_DIR}/cases ${PROJECT_BINARY_DIR}/test-output/frames)
-set_tests_properties(flow.frames_move_grids_as_their_parents PROPERTIES LABELS regression
+set_tests_properties(flow.frames_move_grids_as_their_parents PROPERTIES LABELS regression COST 13
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "frames match" ENVIRONMENT "${_flow_env}")
 add_test(NAME flow.frame_on_a_missing_body_is_refused
   COMMAND carena run ${CMAKE_CURRENT_SOURCE_DIR}/cases/frame_twin_body.toml
@@ -110,19 +110,19 @@ set_tests_properties(flow.lift_direction_not_normal_to_drag_is_refused PROPERTIE
 # Cylinder at Re 100 end to end (cases/cylinder_re100*.toml); the full form runs five grids
 # and steps plus the towed twin (about an hour on one core).
 carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
-  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env} COST 28)
 
 # Cylinder at Re 100 on overset grids (two and three levels) against the single O-grid; the
 # full form runs the shipped cases (about 20 minutes on one core).
 # A body moved by the flow ([flow.body]) against the unsteady Stokes theory (about 15 s short).
 carena_add_gtest(test_body_motion LABELS validation SOURCES test_body_motion.cpp
-  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800 ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 1800 ENVIRONMENT ${_flow_env} COST 8)
 
 carena_add_gtest(test_overset_cylinder LABELS validation SOURCES test_overset_cylinder.cpp
-  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env})
+  PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env} COST 45)
 
 # Checkpoint, SIGKILL and --resume of the flow job through the carena executable.
 carena_add_gtest(test_flow_restart LABELS regression SOURCES test_flow_restart.cpp
-  PARTS core grid io TIMEOUT 600 ENVIRONMENT ${_flow_env})
+  PARTS core grid io TIMEOUT 600 ENVIRONMENT ${_flow_env} COST 15)
 target_compile_definitions(test_flow_restart PRIVATE CARENA_EXECUTABLE="$<TARGET_FILE:carena>")
 add_dependencies(test_flow_restart carena)

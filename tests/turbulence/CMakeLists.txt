@@ -11,14 +11,14 @@ carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp test
 # The NASA TMR flat plate end to end (cases/flatplate_sst.toml); the full form runs three grids
 # (about 6 minutes on one core).
 carena_add_gtest(test_flatplate LABELS validation SOURCES test_flatplate.cpp TIMEOUT 3600
-  ENVIRONMENT ${_turbulence_env})
+  ENVIRONMENT ${_turbulence_env} COST 65)
 
 # DDES switching on the Re 3900 cylinder (in-process, the fields inspected): about a minute in
 # the short form, five in the full one.
 carena_add_gtest(test_ddes_cylinder LABELS validation SOURCES test_ddes_cylinder.cpp TIMEOUT 3600
-  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env})
+  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env} COST 70)
 
 # NACA 0012 at Re 6e6 against Ladson (1988): the short form runs 0 degrees to t = 6 (about two
 # minutes on one core); the full form both angles (about 13 minutes).
 carena_add_gtest(test_naca0012 LABELS validation SOURCES test_naca0012.cpp TIMEOUT 3600
-  ENVIRONMENT ${_turbulence_env})
+  ENVIRONMENT ${_turbulence_env} COST 150)
