@@ -188,11 +188,12 @@ const bool declared = [] {
                                   "index layers next to a block's walls that an equal-priority "
                                   "grid cannot take over")
                      .range(0, 100))
-            .add(KeySpec::boolean("conservative", false,
-                                  "mass-conserving inner fringes: their faces carry the "
-                                  "interpolated flux with one correction per block that makes "
-                                  "the net flux zero (closed to the pressure correction); "
-                                  "experimental: docs/overset.md"))
+            .add(KeySpec::boolean(
+                "conservative", false,
+                "mass-conserving inner fringes: their faces carry the "
+                "interpolated flux with one correction per enclosed region (body) that makes "
+                "the net flux zero (closed to the pressure correction); "
+                "about twice the outer iterations: docs/overset.md"))
             .add(KeySpec::boolean("lagged", true,
                                   "bodies moving relative to each other: assemble the next "
                                   "step's connectivity in its own thread during this step, "

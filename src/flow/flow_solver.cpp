@@ -173,12 +173,6 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   }
   projection_ =
       std::make_unique<Projection>(geo_, bcs_, settings_.pressure, settings_.overset.conservative);
-  if (!origin_.empty()) {  // the fringes' balance per block of the user's grid
-    std::vector<int> group;
-    for (int b = 0; b < geo_.layout().blocks(); ++b)
-      group.push_back(uncut_block(geo_.layout().grid_block(b)));
-    projection_->set_balance_groups(std::move(group), static_cast<int>(uncut.blocks.size()));
-  }
   stages_.add("convecting velocity", [this] { update_contravariant(); });
   stages_.add("momentum", [this] { solve_momentum(); });
   stages_.add("pressure", [this] { solve_pressure(); });

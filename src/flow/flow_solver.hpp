@@ -209,6 +209,9 @@ class FlowSolver {
   /// The overset connectivity of the grid (empty without Overset patches) and its rows.
   const overset::Connectivity& connectivity() const { return connectivity_; }
   const OversetRows& overset() const { return overset_; }
+  /// The regions the grids' inner fringes enclose (each balanced by itself in the fringe mass
+  /// balance and the conservative correction: one per body or better grid a grid surrounds).
+  int fringe_regions() const;
   /// Points a moving body uncovered (holes that became receptors or active), over the run.
   long uncovered_points() const { return uncovered_; }
   /// Of them, the holes that turned active at once (the body moved more than the fringe's depth

@@ -25,6 +25,10 @@ void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   }
 }
 
+int FlowSolver::fringe_regions() const {
+  return projection_->fringe_regions();
+}
+
 void FlowSolver::end_lagged_assembly() {
   if (lagged_ && lagged_->pending()) (void)lagged_->wait();
 }
@@ -61,9 +65,13 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   OversetRows next(placed_, geo_.layout(), connectivity_, origin_);
   const Layout& lay = geo_.layout();
   std::vector<std::size_t> uncovered;
+  // receptors now that held no flow of their own before: holes, and orphans frozen at the
+  // hole value (no active neighbour)
+  std::vector<char> fresh_receptor(lay.size(), 0);
   for (std::size_t q = 0; q < lay.size(); ++q) {
     if (overset_.role(q) == OversetRole::Hole && next.role(q) != OversetRole::Hole)
       uncovered.push_back(q);
+    fresh_receptor[q] = overset_.frozen(q) && next.role(q) == OversetRole::Interpolated ? 1 : 0;
   }
   overset_ = std::move(next);
   rows_timer.reset();
@@ -75,7 +83,8 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   }
   std::optional<Timers::Scope> fields_timer;
   fields_timer.emplace(timers_, "overset assembly: of it, fields carried");
-  std::vector<std::vector<double>*> fields{&p_, &p_old_};
+  std::vector<std::vector<double>*> fields{&p_, &p_old_};  // the pressures first
+  const std::size_t pressures = fields.size();
   for (std::size_t c = 0; c < 3; ++c) fields.insert(fields.end(), {&u_[c], &u_old_[c]});
   std::vector<double> hole_values(fields.size(), 0.0);
   for (const Carried& c : carried_) {  // other parts' fields (turbulence quantities)
@@ -118,9 +127,20 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     uncovered_at_once_ += std::lround(lay.sum(static_cast<double>(at_once)));
   }
   for (auto* f : fields) lay.exchange(*f);  // the filled points' copies, donors too
-  // Then the receptors (those a body uncovered among them) from their donors, at every time
-  // level kept; holes rest (the flow's fields at 0).
-  for (std::size_t f = 0; f < fields.size(); ++f) overset_.interpolate(*fields[f], hole_values[f]);
+  // Then the receptors from their donors; holes rest (the flow's fields at 0).
+  // - The pressure at every receptor and time level: it has no history of its own, and the
+  //   corrections only add interpolated increments, so only this keeps p = the interpolation of
+  //   its donors (a receptor moving through the pressure field would drift from it otherwise).
+  // - The transported fields (velocity, turbulence quantities) only at the receptors a body
+  //   uncovered (holes before, with no values). The others keep their values: each is the
+  //   interpolation at its own time from the donors where they were then, while the new
+  //   donors stand where the grids are at t + dt, so a donor's value at t or t - dt would be
+  //   the flow a grid step (U dt) away. A receptor that turns active next would take that into
+  //   its BDF2 history, an error of about U du/dx / 3 in its first step, first order in h
+  //   (2026-12-23: the velocity's Linf order 0.19 on the manufactured solution with a moving
+  //   box, OversetMms.SpaceOrderWithTheBoxMovingThroughTheCube).
+  for (std::size_t f = 0; f < fields.size(); ++f)
+    overset_.interpolate(*fields[f], hole_values[f], f < pressures ? nullptr : &fresh_receptor);
   // the receptors' copies (halos, shared interface points)
   for (auto* f : fields) lay.exchange(*f);
   fields_timer.reset();

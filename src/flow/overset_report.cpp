@@ -38,17 +38,13 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
   if (!con.orphans.empty())
     log().warn("{} orphan point(s) take the mean of their active neighbours; see {}",
                con.orphans.size(), (ctx.output / "overset" / "orphans.csv").string());
-  if (solver.settings().overset.conservative) {
-    log().warn(
-        "[flow.overset] conservative = true is experimental: on the manufactured solution its "
-        "error grows from n = 21 on and is of order one at n = 33 (docs/overset.md); the "
-        "default implicit coupling is the validated one");
-  }
   if (write_csv) con.write_csv(ctx.output / "overset");
   ctx.summary.set("overset_receptors", static_cast<double>(rows.receptors()), "-",
                   "fringe points interpolated from donor cells");
   ctx.summary.set("overset_orphans", static_cast<double>(rows.orphans()), "-",
                   "fringe points without a donor (averaged from active neighbours)");
+  ctx.summary.set("overset_fringe_regions", static_cast<double>(solver.fringe_regions()), "-",
+                  "regions the inner fringes enclose, each balanced by itself");
   ctx.summary.set("overset_holes", static_cast<double>(rows.holes()), "-",
                   "points cut out (inside bodies or not needed)");
   ctx.summary.set("overset_assembly_seconds", con.stats.seconds_total, "s",

@@ -292,7 +292,8 @@ void OversetRows::add_row(std::size_t q, RowSink& a) const {
     a.add(static_cast<long>(row.donors[k]), -row.weights[k]);
 }
 
-void OversetRows::interpolate(std::vector<double>& phi, double hole_value) const {
+void OversetRows::interpolate(std::vector<double>& phi, double hole_value,
+                              const std::vector<char>* only) const {
   if (role_.empty()) return;
   if (!std::isnan(hole_value)) {
     for (std::size_t q = 0; q < phi.size(); ++q)
@@ -311,6 +312,7 @@ void OversetRows::interpolate(std::vector<double>& phi, double hole_value) const
     fetch(phi, far);
     double change = 0.0;
     for (const Row& r : rows_) {
+      if (only != nullptr && (*only)[r.point] == 0) continue;
       double v = 0.0;
       for (std::size_t k = 0; k < r.donors.size(); ++k)
         v += r.weights[k] * value(phi, far, r.donors[k]);

@@ -32,7 +32,8 @@ struct OversetSettings {
   overset::AssemblyOptions assembly;
   /// Mass-conserving fringes: the faces between a grid's active points and its inner fringe
   /// (receptors of a hole or of an overlap with a better grid) carry the interpolated velocity's
-  /// flux plus one correction per grid that makes their net flux zero; the pressure correction
+  /// flux plus one correction per enclosed region (body) that makes its net flux zero; the
+  /// pressure correction
   /// sees them as closed (docs/overset.md). Off: every fringe face is coupled implicitly.
   bool conservative = false;
   /// Bodies moving relative to each other: the connectivity of the next step is assembled in
@@ -79,7 +80,10 @@ class OversetRows {
   /// phi at every interpolated point from its donors (repeated while donors are themselves
   /// interpolated, to 1e-14 of the field's scale), `hole_value` at holes (NaN: left as is).
   /// Owned points only: exchange the field's copies before (donors) and after. Collective.
-  void interpolate(std::vector<double>& phi, double hole_value) const;
+  /// `only` (one flag per stored point): interpolate just the flagged receptors, the others
+  /// keeping their values.
+  void interpolate(std::vector<double>& phi, double hole_value,
+                   const std::vector<char>* only = nullptr) const;
   /// Other ranks' points that the rows here take as donors, as their global unknowns: column
   /// stored points + k of the implicit systems is remote_unknowns()[k] (empty on one rank).
   const std::vector<long>& remote_unknowns() const { return remote_.unknown; }

@@ -49,7 +49,81 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
     }
     balance_area_ = lay.sum(balance_area_);
   }
+  label_fringe_regions();
   build_matrix();
+}
+
+void Projection::label_fringe_regions() {
+  region_.clear();
+  regions_ = 0;
+  const OversetRows* o = bcs_.overset();
+  if (o == nullptr) return;
+  const Layout& lay = geo_.layout();
+  const std::size_t n = lay.size();
+  const auto receptor = [&](std::size_t q) {
+    return o->role(q) == OversetRole::Interpolated && o->inner(q);
+  };
+  // Every enclosed point starts with its own global number; each takes the smallest of its
+  // enclosed neighbours' until nothing changes anywhere (forward and backward sweeps, the
+  // copies refreshed from their owners in between): a region ends with its smallest number.
+  std::vector<double> label(n, -1.0);
+  std::vector<std::size_t> points;
+  const double offset = static_cast<double>(lay.rank()) * lay.max(static_cast<double>(n));
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q) || !(receptor(q) || o->role(q) == OversetRole::Hole)) continue;
+    label[q] = offset + static_cast<double>(q);
+    points.push_back(q);
+  }
+  lay.exchange(label);
+  const auto relax = [&](std::size_t q) {
+    bool changed = false;
+    const Ijk ijk = lay.ijk(q);
+    for (int d = 0; d < 3; ++d) {
+      if (lay.flat(ijk.block, d)) continue;
+      for (int s = -1; s <= 1; s += 2) {
+        const long nb = lay.neighbour(ijk, d, s);
+        if (nb < 0) continue;
+        const double l = label[uz(nb)];
+        if (l >= 0.0 && l < label[q]) {
+          label[q] = l;
+          changed = true;
+        }
+      }
+    }
+    return changed;
+  };
+  for (;;) {
+    bool changed = false;
+    for (const auto q : points) changed = relax(q) || changed;
+    for (auto it = points.rbegin(); it != points.rend(); ++it) changed = relax(*it) || changed;
+    lay.exchange(label);
+    if (!(lay.max(changed ? 1.0 : 0.0) > 0.0)) break;
+  }
+  // The regions that have inner receptors (a hole region of a grid with no fringe has no
+  // faces), numbered in the order of their labels on every rank.
+  std::vector<double> all;
+  for (std::size_t q = 0; q < n; ++q)
+    if (lay.owned(q) && receptor(q)) all.push_back(label[q]);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  if (lay.ranks() > 1) {
+    int mine = static_cast<int>(all.size());
+    std::vector<int> counts(static_cast<std::size_t>(lay.ranks())), at(counts.size(), 0);
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, lay.comm());
+    for (std::size_t r = 1; r < counts.size(); ++r) at[r] = at[r - 1] + counts[r - 1];
+    std::vector<double> every(static_cast<std::size_t>(at.back() + counts.back()));
+    MPI_Allgatherv(all.data(), mine, MPI_DOUBLE, every.data(), counts.data(), at.data(), MPI_DOUBLE,
+                   lay.comm());
+    std::sort(every.begin(), every.end());
+    every.erase(std::unique(every.begin(), every.end()), every.end());
+    all = std::move(every);
+  }
+  region_.assign(n, -1);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!receptor(q) || label[q] < 0.0) continue;
+    region_[q] = static_cast<int>(std::lower_bound(all.begin(), all.end(), label[q]) - all.begin());
+  }
+  regions_ = static_cast<int>(all.size());
 }
 
 double Projection::balance_outflow(std::array<std::vector<double>, 3>& u,
@@ -269,20 +343,18 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     }
   }
   std::vector<double> div(n, 0.0);
-  // Per layout block: the net outward flux through the inner fringe faces, its through-flow
-  // (half the sum of the faces' absolute fluxes) and their total face area sum |b_face|; and
-  // the faces themselves (point, area) for the conservative correction.
-  // Per grid of the user's (Projection::set_balance_groups), over the ranks.
-  std::vector<int> group_of(static_cast<std::size_t>(lay.blocks()));
-  int groups = lay.grid_blocks();
-  for (int b = 0; b < lay.blocks(); ++b) group_of[uz(b)] = lay.grid_block(b);
-  if (!balance_group_.empty()) {
-    group_of = balance_group_;
-    groups = balance_groups_;
-  }
-  const auto nb = static_cast<std::size_t>(groups);
+  // Per region an inner fringe encloses (label_fringe_regions; summed over the ranks): the net
+  // outward flux through its faces, its through-flow (half the sum of the faces' absolute
+  // fluxes) and their total face area sum |b_face|; and the faces themselves (point, region,
+  // area) for the conservative correction.
+  const auto nb = static_cast<std::size_t>(regions_);
   std::vector<double> net(nb, 0.0), through(nb, 0.0), area(nb, 0.0);
-  std::vector<std::pair<std::size_t, double>> fringe_faces;
+  struct FringeFace {
+    std::size_t point;
+    std::size_t region;
+    double area;
+  };
+  std::vector<FringeFace> fringe_faces;
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const auto ijk = lay.ijk(q);
@@ -300,7 +372,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             // The velocity at the face from the receptor side, extrapolated half a cell from m
             // and the next point beyond it (second order; both take their donors' values, so
             // the flux does not respond to p', as the matrix assumes); the correction below
-            // makes the block's inner fringe faces carry no net flux.
+            // makes each enclosed region's faces carry no net flux.
             const long m2 = lay.neighbour(lay.ijk(m), d, s);
             flux = 0.0;
             for (int c = 0; c < 3; ++c) {
@@ -336,8 +408,8 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             break;
         }
         div[q] += static_cast<double>(s) * flux;
-        if (bcs_.replaced(m) && bcs_.overset()->inner(m)) {
-          const auto b = static_cast<std::size_t>(group_of[uz(ijk.block)]);
+        if (bcs_.replaced(m) && bcs_.overset()->inner(m) && region_[m] >= 0) {
+          const auto b = static_cast<std::size_t>(region_[m]);
           net[b] += static_cast<double>(s) * flux;
           through[b] += 0.5 * std::abs(flux);
           if (kind == Face::Fringe) {
@@ -347,7 +419,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
               bf += v * v;
             }
             area[b] += std::sqrt(bf);
-            fringe_faces.emplace_back(q, std::sqrt(bf));
+            fringe_faces.push_back({q, b, std::sqrt(bf)});
           }
         }
       }
@@ -370,12 +442,11 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     fb.through += through[b];
   }
   if (conservative_) {
-    // one outward normal velocity per block over its inner fringe faces, -net / area
+    // one outward normal velocity per region over its faces, -net / area
     std::vector<double> delta(nb, 0.0);
     for (std::size_t b = 0; b < nb; ++b)
       if (area[b] > 0.0) delta[b] = -net[b] / area[b];
-    for (const auto& [q, ar] : fringe_faces)
-      div[q] += delta[static_cast<std::size_t>(group_of[uz(lay.ijk(q).block)])] * ar;
+    for (const FringeFace& f : fringe_faces) div[f.point] += delta[f.region] * f.area;
     // what is left of each grid's net flux (the sums above are over every rank already)
     for (std::size_t b = 0; b < nb; ++b) net[b] += delta[b] * area[b];
   }
@@ -438,7 +509,16 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
     }
   }
   for (auto& c : u) lay.exchange(c);
-  for (std::size_t q = 0; q < n; ++q) p[q] += dp_[q];
+  // The next momentum solve moves the velocity by about (dt / g0) G dp' (its time term; more
+  // where convection and diffusion dominate) where the correction assumed a G dp'. Where dt / g0
+  // exceeds a (the first, BDF1 step: 1.5 a; a step longer than dt_rc) the pressure is thus
+  // over-relaxed by that ratio, which the implicit couplings absorb but the conservative
+  // overset coupling's lagged closed faces turn into a growing mode from n = 25 on
+  // (docs/overset.md): there the increment is scaled to a g0 / dt. The converged fields do not
+  // depend on it (dp' -> 0), but the fluxes after a scaled correction keep a(1 - relax) times
+  // the momentum interpolation's share of dp' (its step's next outer iteration removes it).
+  const double relax = conservative_ && g0_over_dt > 0.0 ? std::min(1.0, a * g0_over_dt) : 1.0;
+  for (std::size_t q = 0; q < n; ++q) p[q] += relax * dp_[q];
   apply_pressure_boundaries(p, time);
   return result;
 }

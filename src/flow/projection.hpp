@@ -5,7 +5,8 @@
 // a = dt/g0, G'_d = g^{dl} dp'/dxi^l on the faces (compact in the normal direction). The face
 // fluxes U* carry a Rhie & Chow (1983, AIAA J. 21(11) 1525-1532) type momentum interpolation
 // term a [avg(G_d) - G_d,face] of the current pressure, which removes the odd-even decoupling of
-// collocated grids. Then u -= a (1/J) b^l_c dp'/dxi^l (nodal, central) and p += p'.
+// collocated grids. Then u -= a (1/J) b^l_c dp'/dxi^l (nodal, central) and p += p' (scaled
+// down in a conservative overset run's steps where dt/g0 exceeds a: project()).
 // Open boundaries (extrapolated velocity, imposed pressure) take part in the momentum
 // interpolation with the boundary point's gradient extrapolated as its velocity is, so that the
 // face flux responds to p' exactly as the correction assumes; their velocities follow the
@@ -25,10 +26,11 @@
 namespace carena::flow {
 
 /// The mass balance of the overset grids' inner fringes (docs/overset.md), summed over the
-/// blocks: each block's net outward flux through the faces between its active points and its
-/// inner fringe (receptors of holes and of better grids' regions, which enclose no source).
+/// regions they enclose: each region's net outward flux through the faces between a grid's
+/// active points and the region's inner receptors (around holes and better grids' regions,
+/// which enclose no source).
 struct FringeBalance {
-  double net = 0.0;          ///< sum over blocks of |net flux|, as the continuity equations see it
+  double net = 0.0;          ///< sum over regions of |net flux|, as the continuity equations see it
   double uncorrected = 0.0;  ///< the same before the conservative correction (= net without it)
   double through = 0.0;      ///< through-flow: half the sum of the faces' absolute fluxes
   /// net / through (0 without inner fringes).
@@ -71,21 +73,23 @@ class Projection {
   /// Builds the matrix again (overset rows that changed with a moving body).
   void rebuild() {
     solver_.reset();
+    label_fringe_regions();
     build_matrix();
   }
+  /// The closed surfaces the inner fringes form (fringe balance, conservative correction).
+  int fringe_regions() const { return regions_; }
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
-  /// The grid whose inner fringe each layout block's faces belong to, for the fringes' mass
-  /// balance (and the conservative correction): the blocks cut from one block of the user's
-  /// grid share its fringe, summed over the ranks. Default: each grid block its own.
-  void set_balance_groups(std::vector<int> group_of_layout_block, int groups) {
-    balance_group_ = std::move(group_of_layout_block);
-    balance_groups_ = groups;
-  }
 
  private:
-  std::vector<int> balance_group_;
-  int balance_groups_ = 0;
+  /// The regions enclosed by inner fringes: each 6-connected set of a grid's inner receptors and
+  /// holes, across its blocks and ranks, is one (around one body, or one better grid's region),
+  /// and the faces between it and the grid's active points form one closed surface, which
+  /// carries no net flux by itself. region_[q]: the region of an inner receptor q (owned or a
+  /// copy), numbered alike on every rank; -1 elsewhere. Collective.
+  void label_fringe_regions();
+  std::vector<int> region_;
+  int regions_ = 0;
   /// How the face between an interior point and its neighbour m carries flux: Interior (momentum
   /// interpolation), Fixed (m's velocity through the face metrics plus, where m imposes it, the
   /// half_face_shift; untouched by the correction: imposed velocity or Neumann pressure),
@@ -93,8 +97,8 @@ class Projection {
   /// one-sided nodal gradient) or Open (extrapolated velocity, imposed pressure: momentum
   /// interpolation with m's gradient extrapolated as its velocity is).
   /// Fringe: an overset inner fringe receptor in conservative mode (the interior face's flux
-  /// plus the block's mass-balance correction; closed to p', as in Tang, Jones & Sotiropoulos
-  /// 2003, J. Comput. Phys. 191, 567-600).
+  /// plus its enclosed region's mass-balance correction; closed to p', as in Tang, Jones &
+  /// Sotiropoulos 2003, J. Comput. Phys. 191, 567-600).
   enum class Face { Interior, Fixed, FixedDirichlet, Open, Fringe };
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).

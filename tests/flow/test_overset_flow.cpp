@@ -386,6 +386,47 @@ TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
   }
 }
 
+TEST(OversetFlow, ConservativeCorrectionFindsOneRegionPerBody) {
+  // Two boxes in the cube: the cube's inner fringe forms two closed surfaces, and each must
+  // carry no net flux by itself (one correction for the cube's whole fringe balanced only their
+  // sum, leaving each body's fringe with an imbalance: 4.4e-4 of the through-flow here,
+  // measured once with that variant). The regions are what this checks; that the correction
+  // closes each region it is given follows from its construction (and the reported imbalance
+  // is computed the same way), so the imbalance check below only guards against regressions.
+  const test::Manufactured mm;
+  grid::Grid g;
+  g.blocks.push_back(test::skewed_cube(17));
+  g.blocks.push_back(test::rotated_box("left", 11, 0.3, {0.28, 0.5, 0.5}));
+  g.blocks.push_back(test::rotated_box("right", 11, 0.3, {0.74, 0.5, 0.5}));
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
+  bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  FlowSettings s;
+  s.nu = mm.nu;
+  s.dt = 0.05;
+  s.max_outer = 30;
+  s.outer_tolerance = 1e-6;
+  s.momentum.rtol = 1e-12;
+  s.pressure.rtol = 1e-12;
+  s.overset.priority = {0, 1, 1};
+  s.overset.conservative = true;
+  FlowSolver solver(g, std::vector{bc}, s);
+  solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
+                     [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
+  solver.set_source_function([mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+  EXPECT_EQ(solver.fringe_regions(), 2);
+  EXPECT_GT(solver.connectivity().blocks[0].fringe, 0u);
+  StepReport r;
+  for (int k = 0; k < 2; ++k) r = solver.step();
+  EXPECT_GT(r.fringe_imbalance_uncorrected, 1e-4);
+  EXPECT_LT(r.fringe_imbalance, 1e-12);
+  std::printf("two boxes: %d regions, fringe imbalance %.3e, uncorrected %.3e\n",
+              solver.fringe_regions(), r.fringe_imbalance, r.fringe_imbalance_uncorrected);
+}
+
 TEST(OversetFlow, BlocksJoinedByAnInterfaceDoNotDonateToEachOther) {
   // A stretched background cut into three sub-blocks along y, joined by point-matched
   // interfaces: they are one grid, and the points of their shared planes are the same points.

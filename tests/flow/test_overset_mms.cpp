@@ -26,6 +26,7 @@ using test::Manufactured;
 struct Errors {
   double u_l2 = 0.0, u_inf = 0.0, p_l2 = 0.0, p_inf = 0.0;
   std::size_t receptors = 0, orphans = 0, cube_receptors = 0;
+  long activated = 0;  ///< receptors that turned active (a moving box left them), all steps
 };
 
 bool full() {
@@ -33,15 +34,22 @@ bool full() {
   return v && std::strcmp(v, "1") == 0;
 }
 
-/// The cube of n^3 points with the box of m^3 points (side 0.5) inside it.
-grid::Grid overlapping(int n, int m) {
+/// The cube of n^3 points with the box of m^3 points (side 0.5) inside it, centred at `centre`.
+grid::Grid overlapping(int n, int m, const Eigen::Vector3d& centre) {
   grid::Grid g;
   g.blocks.push_back(test::skewed_cube(n));
-  g.blocks.push_back(test::rotated_box("box", m, 0.5, {0.58, 0.52, 0.56}));
+  g.blocks.push_back(test::rotated_box("box", m, 0.5, centre));
   return g;
 }
 
-Errors run(int n, int m, bool conservative) {
+/// How the box sits: fixed off the centre, or translating through the cube (it starts nearer
+/// the centre, so that its fringe stays inside the cube to t = 0.2).
+struct Placement {
+  Eigen::Vector3d centre{0.58, 0.52, 0.56};
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+};
+
+Errors run(int n, int m, bool conservative, const Placement& at = {}) {
   const Manufactured mm;
   BoundaryCondition bc;
   bc.patch = "mms";
@@ -58,21 +66,33 @@ Errors run(int n, int m, bool conservative) {
   s.pressure.rtol = 1e-12;
   s.overset.priority = {0, 1};
   s.overset.conservative = conservative;
-  FlowSolver solver(overlapping(n, m), std::vector{bc}, s);
+  const bool moving = at.velocity.norm() > 0.0;
+  if (moving) {
+    s.motion.velocity = at.velocity;
+    s.moving_blocks = {1};
+  }
+  FlowSolver solver(overlapping(n, m, at.centre), std::vector{bc}, s);
   solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
                      [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
   solver.set_source_function([mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
-  double imbalance = 0.0;
+  Errors e;
+  double imbalance = 0.0, worst_residual = 0.0;
+  std::vector<OversetRole> before(solver.layout().size());
   while (solver.time() < 0.2 * (1.0 - 1e-12)) {
+    for (std::size_t q = 0; q < before.size(); ++q) before[q] = solver.overset().role(q);
     const auto r = solver.step(0.2 - solver.time());
+    for (std::size_t q = 0; q < before.size(); ++q) {
+      e.activated +=
+          before[q] == OversetRole::Interpolated && solver.overset().role(q) == OversetRole::Active;
+    }
     imbalance = std::max(imbalance, r.fringe_imbalance);
+    worst_residual = std::max(worst_residual, r.momentum_residual);
     if (std::getenv("CARENA_MMS_TRACE")) {
       std::printf("step %ld outer %d res %.2e div %.2e imbalance %.2e (uncorrected %.2e)\n", r.step,
                   r.outer, r.momentum_residual, r.continuity_residual, r.fringe_imbalance,
                   r.fringe_imbalance_uncorrected);
     }
   }
-  Errors e;
   std::size_t count = 0, worst = 0;
   const auto& lay = solver.layout();
   for (std::size_t q = 0; q < lay.size(); ++q) {
@@ -110,28 +130,39 @@ Errors run(int n, int m, bool conservative) {
   e.orphans = solver.overset().orphans();
   e.cube_receptors = solver.connectivity().blocks[0].fringe;
   std::printf(
-      "cube %d^3, box %d^3%s: %zu receptors (%zu in the cube), %zu orphans; u L2 %.3e Linf %.3e  p "
-      "L2 %.3e Linf "
-      "%.3e; largest fringe imbalance %.2e\n",
-      n, m, conservative ? " (conservative)" : "", e.receptors, e.cube_receptors, e.orphans, e.u_l2,
-      e.u_inf, e.p_l2, e.p_inf, imbalance);
+      "cube %d^3, box %d^3%s%s: %zu receptors (%zu in the cube), %zu orphans, %ld activated; u L2 "
+      "%.3e Linf %.3e  p L2 %.3e Linf %.3e; largest fringe imbalance %.2e\n",
+      n, m, conservative ? " (conservative)" : "", moving ? " (box moving)" : "", e.receptors,
+      e.cube_receptors, e.orphans, e.activated, e.u_l2, e.u_inf, e.p_l2, e.p_inf, imbalance);
   if (conservative) {
     EXPECT_LT(imbalance, 1e-6);
   }
+  // Every step's outer iterations end at least four decades below their start (the tolerance
+  // asks six; the first step, which starts from the exact fields, gets to about 1e-5 in the
+  // 40 allowed). Before the first step's pressure increment was scaled to the BDF1 coefficient
+  // (Projection::project), the conservative coupling's lagged faces grew a mode there from
+  // n = 25 on: 1.8 after 40 iterations at n = 25, an error of order one at n = 33.
+  EXPECT_LT(worst_residual, 1e-4) << "the outer iterations of some step did not converge";
   return e;
 }
 
-void order_study(bool conservative) {
+void order_study(bool conservative, const Placement& box = {}) {
   // cube and box of n^3 points each (the box's cells half the cube's mean size)
   // short form (CI): 13, 17, 21 points per side, the conservative variant 13, 17
-  // Full form: a family refined by 2 (9, 17, 33), the constant ratio an order study wants; the
-  // conservative variant on 13, 17, 21, 25 (its 21 -> 25 pair fails: open, docs/overset.md).
-  // On 13, 17, 21, 25 the implicit coupling's Linf order falls to 1.45 on the last pair.
-  // CARENA_OVERSET_MMS_GRIDS="13,17,21,25" runs another family (a diagnosis).
-  std::vector<int> n =
-      full() ? (conservative ? std::vector<int>{13, 17, 21, 25} : std::vector<int>{9, 17, 33})
-      : conservative ? std::vector<int>{13, 17}
-                     : std::vector<int>{13, 17, 21};
+  // Full form: a family refined by 2 (9, 17, 33), the constant ratio an order study wants, for
+  // both couplings (the conservative one about 13 minutes). On the non-nested 13, 17, 21, 25 the
+  // velocity's Linf order falls to 1.45 (implicit) and 1.59 (conservative) on the last pair:
+  // open, docs/overset.md. CARENA_OVERSET_MMS_GRIDS="13,17,21,25" runs another family.
+  // The moving box runs 13, 17 in both forms: its point is the history of the receptors that
+  // turn active, and re-interpolated histories gave it a velocity Linf order of 0.19 there (2.00
+  // now). On 9, 17, 33 (measured once, 23 December) its orders were L2 1.97, 1.95 and Linf 2.01,
+  // 1.79, the largest error at a corner of the box's own first active layer (block 1,
+  // (2, 2, 18)), not at a point that turned active; the fixed box gives 1.81 on that family.
+  const bool moving = box.velocity.norm() > 0.0;
+  std::vector<int> n = moving         ? std::vector<int>{13, 17}
+                       : full()       ? std::vector<int>{9, 17, 33}
+                       : conservative ? std::vector<int>{13, 17}
+                                      : std::vector<int>{13, 17, 21};
   if (const char* v = std::getenv("CARENA_OVERSET_MMS_GRIDS")) {
     n.clear();
     std::string list(v);
@@ -142,7 +173,7 @@ void order_study(bool conservative) {
     }
   }
   std::vector<Errors> e;
-  for (int k : n) e.push_back(run(k, k, conservative));
+  for (int k : n) e.push_back(run(k, k, conservative, box));
   for (std::size_t g = 1; g < e.size(); ++g) {
     const double r = std::log(static_cast<double>(n[g] - 1) / (n[g - 1] - 1));
     const double ul2 = std::log(e[g - 1].u_l2 / e[g].u_l2) / r;
@@ -154,6 +185,9 @@ void order_study(bool conservative) {
     EXPECT_EQ(e[g].orphans, 0u);
     // the two grids exchange both ways: the cube is blanked where the box is active
     EXPECT_GT(e[g].cube_receptors, 0u);
+    if (moving) {
+      EXPECT_GT(e[g].activated, 0);
+    }
     if (g + 1 == e.size()) {
       EXPECT_GE(ul2, 1.8);
       EXPECT_GE(uinf, 1.8);
@@ -167,6 +201,18 @@ TEST(OversetMms, SpaceOrderOnTwoOverlappingGrids) {
 
 TEST(OversetMms, SpaceOrderWithTheConservativeCorrection) {
   order_study(true);
+}
+
+TEST(OversetMms, SpaceOrderWithTheBoxMovingThroughTheCube) {
+  // The box translates at (0.4, 0.2, 0) (0.09 by t = 0.2, one to two of the cube's cells), the
+  // connectivity assembled again every step: the cube's points it leaves turn from holes into
+  // receptors and then active, and take their BDF2 history with them. Their history must be
+  // their own interpolation at each time level, not a re-interpolation from the moved donors
+  // (a shift of U dt, first order: docs/overset.md).
+  Placement at;
+  at.centre = {0.52, 0.49, 0.56};
+  at.velocity = {0.4, 0.2, 0.0};
+  order_study(false, at);
 }
 
 }  // namespace

@@ -286,8 +286,8 @@ TEST(MpiFlow, TowedCylinderWithTheBackgroundCutForTheRanksMatchesOneProcess) {
   ASSERT_EQ(cut.blocks.size(), 3u);
   dist.rank_of_block = {0, 1, 1};
   expect_towed_runs_agree(g, tight_towed(6), dist, "towed cylinder, the background cut", &cut, {2});
-  // The conservative correction: one normal velocity for each grid's inner fringe, the
-  // background's summed over its pieces on both ranks.
+  // The conservative correction: one normal velocity for each region an inner fringe encloses,
+  // the background's region labelled across its pieces on both ranks.
   FlowSettings c = tight_towed(6);
   c.overset.conservative = true;
   expect_towed_runs_agree(g, c, dist, "the same, conservative", &cut, {2});
