@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "../overset/grids.hpp"
@@ -340,35 +341,43 @@ TEST(OversetFlow, RefinementBoxReachingTheOutflowCarriesAUniformStream) {
   EXPECT_LT(du, 1e-10);
 }
 
+/// The manufactured solution started exactly on grid `g` (the cube first, then the boxes, of
+/// the given overset priorities), u and p imposed on the cube's faces, converged tightly.
+std::unique_ptr<FlowSolver> manufactured_solver(const grid::Grid& g, std::vector<int> priority,
+                                                bool conservative) {
+  const test::Manufactured mm;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
+  bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  FlowSettings s;
+  s.nu = mm.nu;
+  s.dt = 0.05;
+  s.max_outer = 30;
+  s.outer_tolerance = 1e-6;
+  s.momentum.rtol = 1e-12;
+  s.pressure.rtol = 1e-12;
+  s.overset.priority = std::move(priority);
+  s.overset.conservative = conservative;
+  auto solver = std::make_unique<FlowSolver>(g, std::vector{bc}, s);
+  solver->set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
+                      [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
+  solver->set_source_function([mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+  return solver;
+}
+
 TEST(OversetFlow, ConservativeCorrectionClosesTheInnerFringes) {
   // A non-uniform flow (the manufactured field at t = 0 as the start, a uniform inflow on the
   // faces): the interpolated fluxes through the cube's inner fringe do not balance by
   // themselves; with the correction the continuity equations see a balance to round-off.
-  const test::Manufactured mm;
   for (const bool conservative : {false, true}) {
     grid::Grid g;
     g.blocks.push_back(test::skewed_cube(13));
     g.blocks.push_back(test::rotated_box("box", 13, 0.5, {0.58, 0.52, 0.56}));
-    BoundaryCondition bc;
-    bc.patch = "mms";
-    bc.kind = grid::BoundaryKind::Inflow;
-    bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
-    bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
-    bc.pressure_condition = PressureCondition::Dirichlet;
-    FlowSettings s;
-    s.nu = mm.nu;
-    s.dt = 0.05;
-    s.max_outer = 30;
-    s.outer_tolerance = 1e-6;
-    s.momentum.rtol = 1e-12;
-    s.pressure.rtol = 1e-12;
-    s.overset.priority = {0, 1};
-    s.overset.conservative = conservative;
-    FlowSolver solver(g, std::vector{bc}, s);
-    solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
-                       [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
-    solver.set_source_function(
-        [mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+    const auto run = manufactured_solver(g, {0, 1}, conservative);
+    FlowSolver& solver = *run;
     StepReport r;
     for (int k = 0; k < 2; ++k) r = solver.step();
     // the interpolation's own imbalance: second order, 1.3e-2 of the through-flow here
@@ -393,30 +402,12 @@ TEST(OversetFlow, ConservativeCorrectionFindsOneRegionPerBody) {
   // measured once with that variant). The regions are what this checks; that the correction
   // closes each region it is given follows from its construction (and the reported imbalance
   // is computed the same way), so the imbalance check below only guards against regressions.
-  const test::Manufactured mm;
   grid::Grid g;
   g.blocks.push_back(test::skewed_cube(17));
   g.blocks.push_back(test::rotated_box("left", 11, 0.3, {0.28, 0.5, 0.5}));
   g.blocks.push_back(test::rotated_box("right", 11, 0.3, {0.74, 0.5, 0.5}));
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); };
-  bc.pressure = [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
-  FlowSettings s;
-  s.nu = mm.nu;
-  s.dt = 0.05;
-  s.max_outer = 30;
-  s.outer_tolerance = 1e-6;
-  s.momentum.rtol = 1e-12;
-  s.pressure.rtol = 1e-12;
-  s.overset.priority = {0, 1, 1};
-  s.overset.conservative = true;
-  FlowSolver solver(g, std::vector{bc}, s);
-  solver.set_initial([mm](const Eigen::Vector3d& x, double t) { return mm.velocity(x, t); },
-                     [mm](const Eigen::Vector3d& x, double t) { return mm.pressure(x, t); }, 0.0);
-  solver.set_source_function([mm](const Eigen::Vector3d& x, double t) { return mm.source(x, t); });
+  const auto run = manufactured_solver(g, {0, 1, 1}, true);
+  FlowSolver& solver = *run;
   EXPECT_EQ(solver.fringe_regions(), 2);
   EXPECT_GT(solver.connectivity().blocks[0].fringe, 0u);
   StepReport r;
