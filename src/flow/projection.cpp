@@ -447,7 +447,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     for (std::size_t b = 0; b < nb; ++b)
       if (area[b] > 0.0) delta[b] = -net[b] / area[b];
     for (const FringeFace& f : fringe_faces) div[f.point] += delta[f.region] * f.area;
-    // what is left of each grid's net flux (the sums above are over every rank already)
+    // what is left of each region's net flux (the sums above are over every rank already)
     for (std::size_t b = 0; b < nb; ++b) net[b] += delta[b] * area[b];
   }
   for (std::size_t b = 0; b < nb; ++b) fb.net += std::abs(net[b]);
