@@ -49,8 +49,45 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
     }
     balance_area_ = lay.sum(balance_area_);
   }
+  find_closed_loops();
   label_fringe_regions();
   build_matrix();
+}
+
+void Projection::find_closed_loops() {
+  // A boundary point's line along a periodic tangential direction is closed when every point
+  // on it carries the same condition, faces the same way and is imposed (or extrapolated)
+  // alike: the trapezoidal half-face flux then telescopes around it (half_face_shift). A line
+  // with several conditions (an O-grid's far field, inflow and outflow arcs; a slot in a wall)
+  // keeps the Taylor step. Periodic directions are never cut between ranks, so every line is
+  // whole on its rank.
+  const Layout& lay = geo_.layout();
+  const auto& points = bcs_.points();
+  closed_loop_.assign(points.size(), 0);
+  const auto alike = [](const BoundaryPoint& a, const BoundaryPoint& b) {
+    return a.condition == b.condition && a.direction == b.direction && a.inward == b.inward &&
+           a.extrapolated == b.extrapolated;
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const BoundaryPoint& bp = points[i];
+    const Ijk start = lay.ijk(bp.node);
+    for (int t = 0; t < 3; ++t) {
+      if (t == bp.direction || !lay.periodic(start.block, t) || lay.flat(start.block, t)) continue;
+      bool closed = true;
+      Ijk p = start;
+      for (int steps = 0; closed; ++steps) {
+        const long next = lay.neighbour(p, t, 1);
+        if (next < 0 || steps > lay.n(start.block, t)) {
+          closed = false;
+          break;
+        }
+        if (uz(next) == bp.node) break;
+        closed = bcs_.is_boundary(uz(next)) && alike(bcs_.point_at(uz(next)), bp);
+        p = lay.ijk(uz(next));
+      }
+      if (closed) closed_loop_[i] = static_cast<char>(closed_loop_[i] | (1 << t));
+    }
+  }
 }
 
 void Projection::label_fringe_regions() {
@@ -152,13 +189,21 @@ double Projection::contravariant(const std::array<std::vector<double>, 3>& u, in
 double Projection::half_face_shift(const std::array<std::vector<double>, 3>& u,
                                    const std::array<std::vector<double>, 3>& flux_at, std::size_t m,
                                    int d, int s) const {
-  // The face between q and the boundary point m = q + s e_d lies half a cell inward of m; the
-  // normal flux there differs from m's by -s/2 dF_d/dxi_d, and continuity at the boundary gives
-  // dF_d/dxi_d = -sum_t dF_t/dxi_t (the divergence of the boundary's own velocities along it).
-  // Written with u - u_m, so that a uniform velocity adds nothing (the discrete GCL and Galilean
-  // invariance stay exact): zero next to a rigidly moving or resting wall and a uniform inflow,
-  // O(h) next to a wall whose velocity varies along it (a lid; the first continuity cells then
-  // converge at second order, test FlowMms.WallBoundedSpaceOrder).
+  // The face between q = m - s e_d and the boundary point m lies half a cell inward of m; the
+  // normal flux there differs from m's by -s/2 dF_d/dxi_d, and continuity gives
+  // dF_d/dxi_d = -sum_t dF_t/dxi_t (the divergence along the boundary's tangential directions).
+  // Along a tangential direction t in which m's line closes on itself under one condition
+  // (periodic, find_closed_loops: an O-grid's wall around the body), that divergence is
+  // integrated over the cell from m to q by the trapezoidal rule, (D_t(m) + D_t(q)) / 2: the
+  // face's flux then carries the error +(h^2/8) d2F/dxi2 of every interior face (the mean of
+  // two nodal fluxes), and the first continuity cell is second order. Along any other direction
+  // the Taylor step from m alone, D_t(m): its error -(h^2/8) d2F/dxi2 leaves the first cell an
+  // O(h) truncation, but its sum along the face telescopes to the boundary's own velocities at
+  // the line's ends, where q's would leave an eighth of the tangential flux at each end (a wall
+  // meeting an inflow: a net flux through the closed boundary; docs/numerics.md). D_t(q) reads
+  // the first row's velocities, which the p' matrix leaves out (the face counts as fixed there):
+  // the outer iterations make it up. Written with u - u_m, so that a uniform velocity adds
+  // nothing (the discrete GCL and Galilean invariance stay exact).
   const Layout& lay = geo_.layout();
   const auto ijk = lay.ijk(m);
   const auto relative = [&](int t, std::size_t n) {
@@ -166,14 +211,23 @@ double Projection::half_face_shift(const std::array<std::vector<double>, 3>& u,
     for (int c = 0; c < 3; ++c) f -= geo_.b(t, c)[n] * u[uz(c)][m];
     return f;
   };
-  double tangential = 0.0;
+  // twice the central difference of the relative tangential flux at p, or 0 at a face's end
+  const auto difference = [&](const Ijk& p, int t) {
+    const long up = lay.neighbour(p, t, 1), dn = lay.neighbour(p, t, -1);
+    if (up < 0 || dn < 0) return 0.0;
+    return relative(t, uz(up)) - relative(t, uz(dn));
+  };
+  double shift = 0.0;
   for (int t = 0; t < 3; ++t) {
-    if (t == d) continue;
-    const long up = lay.neighbour(ijk, t, 1), dn = lay.neighbour(ijk, t, -1);
-    if (up < 0 || dn < 0) continue;
-    tangential += relative(t, uz(up)) - relative(t, uz(dn));
+    if (t == d || lay.flat(ijk.block, t)) continue;
+    if ((closed_loop_[uz(bcs_.point_of(m))] & (1 << t)) != 0) {
+      const Ijk q = lay.ijk(uz(lay.neighbour(ijk, d, -s)));
+      shift += 0.125 * (difference(ijk, t) + difference(q, t));
+    } else {
+      shift += 0.25 * difference(ijk, t);
+    }
   }
-  return static_cast<double>(s) * 0.25 * tangential;
+  return static_cast<double>(s) * shift;
 }
 
 void Projection::build_matrix() {

@@ -121,7 +121,11 @@ class Projection {
   void build_matrix();
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
   /// What the flux through the face half a cell inward of boundary point m (face direction d,
-  /// m = q + s e_d) has beyond m's velocity through the face metrics: from continuity at m.
+  /// m = q + s e_d) has beyond m's velocity through the face metrics: from continuity, at m
+  /// alone, or (along a periodic tangential direction) averaged over m and q.
+  /// closed_loop_ (bit t of each boundary point's entry): its line along the periodic
+  /// tangential direction t is one condition all round.
+  void find_closed_loops();
   double half_face_shift(const std::array<std::vector<double>, 3>& u,
                          const std::array<std::vector<double>, 3>& flux_at, std::size_t m, int d,
                          int s) const;
@@ -130,6 +134,7 @@ class Projection {
   SparseRows matrix_;
   LinearSolver solver_;
   std::vector<double> dp_;
+  std::vector<char> closed_loop_;  ///< per boundary point (find_closed_loops)
   long pinned_ = -1;
   bool conservative_ = false;
   bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)

@@ -102,6 +102,16 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
             block.name(), block.patches()[uz(m.patch)].name,
             grid.blocks[uz(m.partner_block)].name()));
       }
+      // A periodic direction stores its points once (the last plane is the first); joined in
+      // the opposite sense, a line of the halo would take the partner's stored points from the
+      // other side of its seam, a period away from where this block's line continues.
+      if (boxes_[uz(m.block)].periodic[d] && m.to_partner.sign[d] < 0) {
+        throw Error(fmt::format(
+            "block '{}', interface patch '{}': its periodic direction {} runs the opposite way "
+            "in block '{}'; renumber one of the blocks so that both run the same way",
+            block.name(), block.patches()[uz(m.patch)].name, "ijk"[d],
+            grid.blocks[uz(m.partner_block)].name()));
+      }
     }
     ranges_.push_back(grid::patch_range(block, block.patches()[uz(m.patch)]));
     faces_.push_back(block.patches()[uz(m.patch)].face);

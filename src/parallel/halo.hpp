@@ -22,7 +22,10 @@
 //
 // A direction whose two faces are Periodic patches stores its first dim - 1 planes (the last
 // repeats the first) and wraps; an interface may map it only to a periodic direction of its
-// partner (e.g. the one-cell-thick direction of two-dimensional blocks).
+// partner that runs the same way (e.g. the one-cell-thick direction of two-dimensional
+// blocks): the coordinates a halo takes from across the interface are the partner's stored
+// points, which lie a period away from the continuation of this block's line where the two
+// run in opposite senses.
 #pragma once
 
 #include <array>

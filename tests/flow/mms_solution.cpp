@@ -14,7 +14,7 @@ double fdot(double t) {
 }
 // Spatial part phi, its gradient G(i, j) = d phi_i / d x_j.
 void phi(const Manufactured& m, const Eigen::Vector3d& x, Eigen::Vector3d& v, Eigen::Matrix3d& g) {
-  const double X = m.k * x[0] + 0.3, Y = m.k * x[1] + 0.2, Z = m.k * x[2] + 0.1;
+  const double X = m.k[0] * x[0] + 0.3, Y = m.k[1] * x[1] + 0.2, Z = m.k[2] * x[2] + 0.1;
   const double sx = std::sin(X), cx = std::cos(X), sy = std::sin(Y), cy = std::cos(Y);
   const double sz = std::sin(Z), cz = std::cos(Z);
   const auto& a = m.amp;
@@ -22,7 +22,7 @@ void phi(const Manufactured& m, const Eigen::Vector3d& x, Eigen::Vector3d& v, Ei
   g << a[0] * cx * cy * cz, -a[0] * sx * sy * cz, -a[0] * sx * cy * sz,  //
       -a[1] * sx * sy * cz, a[1] * cx * cy * cz, -a[1] * cx * sy * sz,   //
       -a[2] * sx * cy * sz, -a[2] * cx * sy * sz, a[2] * cx * cy * cz;
-  g *= m.k;
+  g = g * m.k.asDiagonal();  // column j times k_j
 }
 }  // namespace
 
@@ -30,7 +30,7 @@ Eigen::Vector3d Manufactured::velocity(const Eigen::Vector3d& x, double t) const
   Eigen::Vector3d v;
   Eigen::Matrix3d g;
   phi(*this, x, v, g);
-  return f(t) * v;
+  return stream + f(t) * v;
 }
 
 Eigen::Matrix3d Manufactured::velocity_gradient(const Eigen::Vector3d& x, double t) const {
@@ -41,16 +41,16 @@ Eigen::Matrix3d Manufactured::velocity_gradient(const Eigen::Vector3d& x, double
 }
 
 double Manufactured::pressure(const Eigen::Vector3d& x, double t) const {
-  return f(t) * 0.5 * std::sin(k * x[0] + 0.3) * std::cos(k * x[1] + 0.2) *
-         std::sin(k * x[2] + 0.1);
+  return f(t) * 0.5 * std::sin(k[0] * x[0] + 0.3) * std::cos(k[1] * x[1] + 0.2) *
+         std::sin(k[2] * x[2] + 0.1);
 }
 
 Eigen::Vector3d Manufactured::pressure_gradient(const Eigen::Vector3d& x, double t) const {
-  const double X = k * x[0] + 0.3, Y = k * x[1] + 0.2, Z = k * x[2] + 0.1;
-  return 0.5 * k * f(t) *
-         Eigen::Vector3d(std::cos(X) * std::cos(Y) * std::sin(Z),
-                         -std::sin(X) * std::sin(Y) * std::sin(Z),
-                         std::sin(X) * std::cos(Y) * std::cos(Z));
+  const double X = k[0] * x[0] + 0.3, Y = k[1] * x[1] + 0.2, Z = k[2] * x[2] + 0.1;
+  return 0.5 * f(t) *
+         Eigen::Vector3d(k[0] * std::cos(X) * std::cos(Y) * std::sin(Z),
+                         -k[1] * std::sin(X) * std::sin(Y) * std::sin(Z),
+                         k[2] * std::sin(X) * std::cos(Y) * std::cos(Z));
 }
 
 Eigen::Vector3d Manufactured::source(const Eigen::Vector3d& x, double t) const {
@@ -58,8 +58,8 @@ Eigen::Vector3d Manufactured::source(const Eigen::Vector3d& x, double t) const {
   Eigen::Matrix3d g;
   phi(*this, x, v, g);
   const Eigen::Vector3d gp = pressure_gradient(x, t);
-  // lap phi = -3 k^2 phi
-  return fdot(t) * v + f(t) * f(t) * (g * v) + nu * 3.0 * k * k * f(t) * v + gp;
+  // (u . grad) u = f g (U + f phi); lap phi = -|k|^2 phi
+  return fdot(t) * v + f(t) * (g * (stream + f(t) * v)) + nu * k.squaredNorm() * f(t) * v + gp;
 }
 
 grid::Block skewed_cube(int n) {

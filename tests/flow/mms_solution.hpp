@@ -1,9 +1,10 @@
 // A manufactured, unsteady, three-dimensional, divergence-free solution of the incompressible
 // Navier-Stokes equations (Roache 2002, J. Fluids Eng. 124, 4-10) and a skewed, stretched
 // curvilinear grid of the unit cube to verify the solver's order of accuracy on.
-//   u = f(t) (a sin X cos Y cos Z, b cos X sin Y cos Z, c cos X cos Y sin Z), a + b + c = 0,
-//   p = f(t) sin X cos Y sin Z / 2,  X = k x + 0.3, Y = k y + 0.2, Z = k z + 0.1,
-//   f(t) = 1 + sin(2 t) / 2.
+//   u = U + f(t) (a sin X cos Y cos Z, b cos X sin Y cos Z, c cos X cos Y sin Z),
+//   p = f(t) sin X cos Y sin Z / 2,  X = k_x x + 0.3, Y = k_y y + 0.2, Z = k_z z + 0.1,
+//   f(t) = 1 + sin(2 t) / 2, divergence-free for a k_x + b k_y + c k_z = 0; U a uniform stream
+//   (zero by default).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,9 +17,10 @@
 namespace carena::flow::test {
 
 struct Manufactured {
-  double k = 2.0;
+  Eigen::Vector3d k{2.0, 2.0, 2.0};  ///< wavenumbers k_x, k_y, k_z
   double nu = 0.01;
-  Eigen::Vector3d amp{1.0, 1.0, -2.0};
+  Eigen::Vector3d amp{1.0, 1.0, -2.0};    ///< a, b, c: amp . k = 0
+  Eigen::Vector3d stream{0.0, 0.0, 0.0};  ///< U
 
   Eigen::Vector3d velocity(const Eigen::Vector3d& x, double t) const;
   /// G(c, k) = d u_c / d x_k.

@@ -62,16 +62,17 @@ inline FlowSettings tight_settings(double nu, double dt) {
 }
 
 /// Block b of the grid re-indexed as b'(i', j', k) = b(j', nj - 1 - i', k) (the same points, a
-/// right-handed quarter turn about k); its patches (whole faces only) and its partners'
-/// interface faces follow.
-inline grid::Grid turn_block(const grid::Grid& grid, int b) {
+/// right-handed quarter turn about k), or with `back` the other way, b'(i', j', k) =
+/// b(ni - 1 - j', i', k) (b's j runs on as i', its i backwards as j'); its patches (whole faces
+/// only) and its partners' interface faces follow.
+inline grid::Grid turn_block(const grid::Grid& grid, int b, bool back = false) {
   using grid::Face;
-  const auto turned = [](Face f) {
+  const auto turned = [back](Face f) {
     switch (f) {
-      case Face::IMin: return Face::JMin;
-      case Face::IMax: return Face::JMax;
-      case Face::JMin: return Face::IMax;
-      case Face::JMax: return Face::IMin;
+      case Face::IMin: return back ? Face::JMax : Face::JMin;
+      case Face::IMax: return back ? Face::JMin : Face::JMax;
+      case Face::JMin: return back ? Face::IMin : Face::IMax;
+      case Face::JMax: return back ? Face::IMax : Face::IMin;
       default: return f;
     }
   };
@@ -80,7 +81,9 @@ inline grid::Grid turn_block(const grid::Grid& grid, int b) {
   grid::Block t(src.name(), src.nj(), src.ni(), src.nk());
   for (int k = 0; k < t.nk(); ++k)
     for (int j = 0; j < t.nj(); ++j)
-      for (int i = 0; i < t.ni(); ++i) t.set_point(i, j, k, src.point(j, src.nj() - 1 - i, k));
+      for (int i = 0; i < t.ni(); ++i)
+        t.set_point(i, j, k,
+                    back ? src.point(src.ni() - 1 - j, i, k) : src.point(j, src.nj() - 1 - i, k));
   for (grid::Patch p : src.patches()) {
     if (p.begin != std::array<int, 2>{0, 0} || p.end != std::array<int, 2>{-1, -1})
       throw std::runtime_error("turn_block: whole-face patches only");

@@ -7,13 +7,14 @@
 //
 // Full form (CARENA_VALIDATE_FULL=1): the shipped case (129 x 97 points, dt = 0.05, t = 150)
 // within the bands (St within 2 % of 0.164); grids 65 x 49 and 97 x 73 showing that St
-// and Cd converge (successive changes shrink: measured ratios 0.30 and 0.35); steps 0.1 and
+// and Cd converge (successive changes shrink: measured ratios 0.31 and 0.34); steps 0.1 and
 // 0.025 showing the step converged (below); the towed grid within 0.5 % of the fixed one.
-// Measured (13 Dec, one core): 129 x 97 St 0.1640, Cd 1.3228, lift 0.3127, 6 minutes.
+// Measured (23 Dec, one core): 129 x 97 St 0.1639, Cd 1.3273, lift 0.3145, under 2 minutes
+// (13 Dec, before the trapezoidal half-face flux at the wall: 0.1640, 1.3228, 0.3127).
 //
 // Short form (CI): 65 x 49 points (h twice the shipped grid's), t = 100, figures from t = 60
-// (six cycles). Measured there: St 0.1565 (-4.5 %), Cd 1.269, lift 0.264, against 0.1640,
-// 1.323, 0.313 on the shipped grid: a coarse grid sheds later, slower and weaker. The short
+// (six cycles). Measured there: St 0.1563 (-4.7 %), Cd 1.284, lift 0.270, against 0.1639,
+// 1.327, 0.314 on the shipped grid: a coarse grid sheds later, slower and weaker. The short
 // bands are the measured values +- 1.5x the coarse grid's departure from the shipped grid's
 // figures (St within 7 % of 0.164, Cd 1.21 to 1.41, lift 0.19 to 0.39), tight enough to fail
 // on the flaws this case caught (boundary cells fed too much inflow: Cd 1.48, St 0.175). The
@@ -127,8 +128,8 @@ TEST(FlowCylinder, Re100SheddingAgainstWilliamson1989) {
   }
   // Time-step refinement on the shipped grid: dt = 0.1, 0.05, 0.025. The shipped step is
   // converged to well within the bands: halving it moves St and Cd by less than 0.3 %
-  // (measured 0.11 % and 0.12 %), and St's change shrinks under refinement (measured 0.39 %
-  // then 0.11 %). Cd moved by about 0.12 % at both halvings: at that level the step also
+  // (measured 0.11 % and 0.11 %), and St's change shrinks under refinement (measured 0.39 %
+  // then 0.11 %). Cd moved by about 0.11 % at both halvings: at that level the step also
   // changes the Rhie-Chow coefficient (dt_rc = dt), so no shrinking is asserted for it.
   const Shedding slow =
       run("cylinder_re100.toml", "g129_dt10", {"flow.dt=0.1", "flow.forces.interval=1"});

@@ -28,6 +28,7 @@ using test::Manufactured;
 
 struct Errors {
   double u_l2 = 0.0, u_inf = 0.0, p_l2 = 0.0, p_inf = 0.0;
+  Eigen::Vector3d u_inf_at = Eigen::Vector3d::Zero(), p_inf_at = Eigen::Vector3d::Zero();
 };
 
 /// The boundary conditions of the skewed-grid study. Imposed: the exact velocity and pressure on
@@ -60,6 +61,29 @@ FlowSettings mms_settings(double nu, double dt) {
   return s;
 }
 
+/// m's solution on `grid` with the conditions `bcs`: started from the exact fields at t = 0, the
+/// source added, marched to t_end (each step traced with CARENA_MMS_TRACE=1).
+std::unique_ptr<FlowSolver> march(const Manufactured& m, const grid::Grid& grid,
+                                  std::vector<BoundaryCondition> bcs, const FlowSettings& s,
+                                  double t_end) {
+  auto solver = std::make_unique<FlowSolver>(grid, std::move(bcs), s);
+  solver->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                      [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+  solver->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+  const bool trace = std::getenv("CARENA_MMS_TRACE") != nullptr;
+  while (solver->time() < t_end * (1.0 - 1e-12)) {
+    const auto r = solver->step(t_end - solver->time());
+    if (trace) {
+      std::printf("points %zu step %ld outer %d res %.2e div %.2e its %d %d\n",
+                  solver->layout().size(), r.step, r.outer, r.momentum_residual,
+                  r.continuity_residual, r.momentum_iterations, r.pressure_iterations);
+      std::fflush(stdout);
+    }
+  }
+  if (trace) std::printf("%s\n", solver->timers().report().c_str());
+  return solver;
+}
+
 std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double t_end,
                                 double rhie_chow_dt = 0.0, double cfl = 0.0,
                                 bool two_blocks = false, Faces faces = Faces::Imposed) {
@@ -79,21 +103,7 @@ std::unique_ptr<FlowSolver> run(const Manufactured& m, int n, double dt, double 
   FlowSettings s = mms_settings(m.nu, dt);
   s.rhie_chow_dt = rhie_chow_dt;
   s.cfl = cfl;
-  auto solver = std::make_unique<FlowSolver>(skewed_grid(n, two_blocks), std::vector{bc}, s);
-  solver->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                      [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-  solver->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
-  while (solver->time() < t_end * (1.0 - 1e-12)) {
-    const auto r = solver->step(t_end - solver->time());
-    if (std::getenv("CARENA_MMS_TRACE")) {
-      std::printf("n %d step %ld outer %d res %.2e div %.2e its %d %d\n", n, r.step, r.outer,
-                  r.momentum_residual, r.continuity_residual, r.momentum_iterations,
-                  r.pressure_iterations);
-      std::fflush(stdout);
-    }
-  }
-  if (std::getenv("CARENA_MMS_TRACE")) std::printf("%s\n", solver->timers().report().c_str());
-  return solver;
+  return march(m, skewed_grid(n, two_blocks), {bc}, s, t_end);
 }
 
 /// Errors at the interior points against the exact solution m (any type with velocity(x, t) and
@@ -120,11 +130,17 @@ Errors errors(const Solution& m, const FlowSolver& s, std::size_t components = 3
     for (std::size_t c = 0; c < components; ++c) {
       const double d = s.velocity()[c][q] - ue[static_cast<int>(c)];
       e.u_l2 += d * d;
-      e.u_inf = std::max(e.u_inf, std::abs(d));
+      if (std::abs(d) > e.u_inf) {
+        e.u_inf = std::abs(d);
+        e.u_inf_at = x;
+      }
     }
     const double dp = s.pressure()[q] - m.pressure(x, s.time()) - level;
     e.p_l2 += dp * dp;
-    e.p_inf = std::max(e.p_inf, std::abs(dp));
+    if (std::abs(dp) > e.p_inf) {
+      e.p_inf = std::abs(dp);
+      e.p_inf_at = x;
+    }
   }
   e.u_l2 = std::sqrt(e.u_l2 / (static_cast<double>(components) * static_cast<double>(count)));
   e.p_l2 = std::sqrt(e.p_l2 / static_cast<double>(count));
@@ -230,6 +246,126 @@ TEST(FlowMms, DISABLED_SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
   EXPECT_GE(pressure_linf_order(sizes, e), 1.8);
 }
 
+// The skewed-grid study without the edges and corners where two faces meet: a skewed, stretched
+// channel, periodic in y and z, its x faces velocity inflows (the velocity imposed, the exact
+// n . grad p: the inflow's and the wall's kind of condition), on one block and on two (the
+// second turned in index space). The solution is m's with wavenumbers (2, 2 pi, 2 pi), so that it
+// is periodic on the unit cube, amplitudes (pi / 8, 0.25, -0.375) (divergence-free:
+// a k_x + b k_y + c k_z = 0) and a uniform stream (2, 0.3, 0.2) that keeps u_x above 1.4: a
+// through-flow, which also crosses the periodic faces. (An outflow's d2u/dn2 = 0 is not a
+// condition this solution meets: with it the first interior plane carries an O(1) error of the
+// viscous term, and the orders fell to 1.7 in velocity Linf, 0.9 in pressure Linf.) Along the
+// periodic directions the faces next to the boundaries take the trapezoidal half-face flux
+// (Projection::half_face_shift); with the Taylor step from the boundary point alone the pressure
+// Linf orders on 17 -> 25 -> 33 were 1.77, 1.82, now 1.91, 1.98 (measured 2026-12-23; the
+// short form 1.82, 1.91; velocity L2 2.15, 2.09, Linf 2.09, 1.95; pressure L2 1.92, 1.94).
+/// n^3 points on the unit cube, periodic in y and z: stretched in x toward x = 0 (as the skewed
+/// cube) and in y and z by a periodic map (spacing from 0.75 h to 1.25 h), sheared (y and z
+/// shift by 0.1 across x) and warped, so that no grid line inside is straight or orthogonal to
+/// another; the x faces stay planes, both a patch "x".
+grid::Block skewed_channel(int n) {
+  grid::Block b("channel", n, n, n);
+  const double pi = std::numbers::pi;
+  for (int kk = 0; kk < n; ++kk) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const double xi = static_cast<double>(i) / (n - 1);
+        const double eta = static_cast<double>(j) / (n - 1);
+        const double zeta = static_cast<double>(kk) / (n - 1);
+        const double sx = (std::exp(1.2 * xi) - 1.0) / (std::exp(1.2) - 1.0);
+        const double bump = std::sin(pi * xi);  // zero on the x faces
+        const Eigen::Vector3d p(
+            sx + 0.06 * bump * std::sin(2.0 * pi * eta) * std::cos(2.0 * pi * zeta),
+            eta + 0.25 * std::sin(2.0 * pi * eta) / (2.0 * pi) + 0.1 * sx +
+                0.05 * bump * std::sin(2.0 * pi * zeta),
+            zeta + 0.25 * std::sin(2.0 * pi * zeta) / (2.0 * pi) + 0.1 * sx +
+                0.05 * bump * std::sin(2.0 * pi * eta));
+        b.set_point(i, j, kk, p);
+      }
+    }
+  }
+  b.set_face(grid::Face::IMin, grid::BoundaryKind::Inflow, "x");
+  b.set_face(grid::Face::IMax, grid::BoundaryKind::Inflow, "x");
+  for (int face = 2; face < 6; ++face) {
+    b.set_face(static_cast<grid::Face>(face), grid::BoundaryKind::Periodic);
+  }
+  return b;
+}
+
+std::vector<int> channel_sizes() {
+  // Short form (CI): 13^3, 17^3, 21^3 points; full form: 17^3, 25^3, 33^3.
+  return full() ? std::vector<int>{17, 25, 33} : std::vector<int>{13, 17, 21};
+}
+
+Manufactured channel_solution() {
+  Manufactured m;
+  m.k = {2.0, 2.0 * std::numbers::pi, 2.0 * std::numbers::pi};
+  m.amp = {std::numbers::pi / 8.0, 0.25, -0.375};
+  m.stream = {2.0, 0.3, 0.2};
+  return m;
+}
+
+/// Errors of the channel study at t = 0.2 for each n, dt proportional to h (the pressure level
+/// free: no face fixes it).
+std::vector<Errors> channel_errors(const std::vector<int>& sizes, bool two_blocks) {
+  const Manufactured m = channel_solution();
+  BoundaryCondition bc;
+  bc.patch = "x";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure_condition = PressureCondition::Neumann;
+  bc.pressure_gradient = [m](const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double t) {
+    return normal.dot(m.pressure_gradient(x, t));
+  };
+  std::vector<Errors> e;
+  for (int n : sizes) {
+    const grid::Block block = skewed_channel(n);
+    // turned so that the periodic j runs on as the second block's i (the other turn would join
+    // the periodic directions in opposite senses, which the halos refuse)
+    const grid::Grid g = two_blocks ? test::turn_block(grid::split_block(block, {2, 1, 1}), 1, true)
+                                    : grid::single_block_grid(block);
+    const double dt = 0.05 * 8.0 / (n - 1);
+    e.push_back(errors(m, *march(m, g, {bc}, mms_settings(m.nu, dt), 0.2), 3, true));
+    const Errors& r = e.back();
+    std::printf(
+        "skewed channel, %s, n = %d dt = %.4f: u L2 %.3e Linf %.3e at (%.3f %.3f %.3f)  p L2 "
+        "%.3e Linf %.3e at (%.3f %.3f %.3f)\n",
+        two_blocks ? "2 blocks" : "1 block", n, dt, r.u_l2, r.u_inf, r.u_inf_at[0], r.u_inf_at[1],
+        r.u_inf_at[2], r.p_l2, r.p_inf, r.p_inf_at[0], r.p_inf_at[1], r.p_inf_at[2]);
+  }
+  return e;
+}
+
+/// The channel's checks: issue 3's orders on the finest pair (expect_space_order), and the
+/// pressure's Linf order of 1.8 on every pair (with the Taylor half-face step: 1.64 on 13 -> 17,
+/// 1.77 on 17 -> 25, so this is what tells the two apart).
+void expect_channel_orders(const std::vector<int>& sizes, const std::vector<Errors>& e) {
+  expect_space_order(sizes, e);
+  for (std::size_t g = 1; g < e.size(); ++g) {
+    const std::vector<int> pair{sizes[g - 1], sizes[g]};
+    const std::vector<Errors> pe{e[g - 1], e[g]};
+    EXPECT_GE(pressure_linf_order(pair, pe), 1.8) << sizes[g - 1] << " -> " << sizes[g];
+  }
+}
+
+TEST(FlowMms, SpaceOrderOnSkewedStretchedChannel) {
+  const auto sizes = channel_sizes();
+  expect_channel_orders(sizes, channel_errors(sizes, false));
+}
+
+// The same on two blocks; the errors equal the one block's to round-off, since the
+// discretization across the interface is the one inside a block.
+TEST(FlowMms, SpaceOrderOnTwoBlockSkewedChannel) {
+  const auto sizes = channel_sizes();
+  const auto one = channel_errors(sizes, false);
+  const auto two = channel_errors(sizes, true);
+  expect_channel_orders(sizes, two);
+  for (std::size_t g = 0; g < sizes.size(); ++g) {
+    EXPECT_NEAR(two[g].u_l2, one[g].u_l2, 1e-9 * one[g].u_l2);
+    EXPECT_NEAR(two[g].p_inf, one[g].p_inf, 1e-9 * one[g].p_inf);
+  }
+}
+
 // A variable viscosity, as an eddy viscosity makes it: nu(x) = nu0 (1 + 0.8 sin(3x) cos(2y) sin(2z
 // + 0.4)) + 0.02 x, from 0.002 to 0.038, and the momentum equations' effective-viscosity
 // stress div(nu (grad u + grad u^T)). The source below has both parts; the solver takes the
@@ -254,10 +390,10 @@ struct VariableViscosity {
            Eigen::Vector3d(0.02, 0.0, 0.0);
   }
   /// m's source with m.nu lap u replaced by div(nu (grad u + grad u^T)) = nu lap u +
-  /// (grad u + grad u^T) grad nu (div u = 0; lap u = -3 k^2 u for this solution).
+  /// (grad u + grad u^T) grad nu (div u = 0; lap u = -|k|^2 u for this solution, no stream).
   Eigen::Vector3d source(const Eigen::Vector3d& x, double t) const {
     const Eigen::Matrix3d g = m.velocity_gradient(x, t);
-    const Eigen::Vector3d lap = -3.0 * m.k * m.k * m.velocity(x, t);
+    const Eigen::Vector3d lap = -m.k.squaredNorm() * m.velocity(x, t);
     return m.source(x, t) + m.nu * lap - nu(x) * lap - (g + g.transpose()) * grad_nu(x);
   }
 };

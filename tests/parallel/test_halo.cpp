@@ -227,6 +227,49 @@ TEST(Interfaces, CGridWakeCutWithItself) {
   EXPECT_EQ(h.unknowns(), b.size() - cut);
 }
 
+// Both blocks periodic in j, b's j (and k) running the other way: a line of a's halo would take
+// b's stored points from the other side of b's seam. Refused with a message naming the blocks
+// and the direction.
+TEST(BlockHalos, PeriodicDirectionsJoinedInOppositeSensesAreAnError) {
+  const Map ma = [](const std::array<int, 3>& p) { return Eigen::Vector3d(p[0], p[1], p[2]); };
+  const Map mb = [](const std::array<int, 3>& p) {
+    return Eigen::Vector3d(4 + p[0], 3 - p[1], 2 - p[2]);
+  };
+  grid::Grid g;
+  g.blocks.push_back(make_block("a", {5, 4, 3}, ma));
+  g.blocks.push_back(make_block("b", {4, 4, 3}, mb));
+  const auto periodic_j = [](Block& b) {
+    auto& patches = b.patches();
+    patches.erase(std::remove_if(patches.begin(), patches.end(),
+                                 [](const grid::Patch& p) {
+                                   return p.face == Face::JMin || p.face == Face::JMax;
+                                 }),
+                  patches.end());
+    b.set_face(Face::JMin, BoundaryKind::Periodic);
+    b.set_face(Face::JMax, BoundaryKind::Periodic);
+  };
+  for (auto& b : g.blocks) periodic_j(b);
+  connect(g.blocks[0], Face::IMax, 1, Face::IMin);
+  connect(g.blocks[1], Face::IMin, 0, Face::IMax);
+  try {
+    const BlockHalos h(g, 2);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("block 'a'"), std::string::npos) << what;
+    EXPECT_NE(what.find("periodic direction j runs the opposite way in block 'b'"),
+              std::string::npos)
+        << what;
+  }
+  // b a translate of a: its periodic j runs as a's, and the halos build.
+  g.blocks[1] = make_block("b", {4, 4, 3}, [](const std::array<int, 3>& p) {
+    return Eigen::Vector3d(4 + p[0], p[1], p[2]);
+  });
+  periodic_j(g.blocks[1]);
+  connect(g.blocks[1], Face::IMin, 0, Face::IMax);
+  EXPECT_NO_THROW(BlockHalos(g, 2));
+}
+
 TEST(BlockHalos, ExchangeOfAFieldOfAnotherSizeIsAnError) {
   grid::Grid g;
   g.blocks.push_back(make_block("a", {3, 3, 3}, [](const std::array<int, 3>& p) {
