@@ -6,9 +6,9 @@
 //
 // Full form (CARENA_VALIDATE_FULL=1): the shipped cases, t = 150, figures from t = 90. Required
 // (issue 7): St and mean Cd of the two-level case within 1 % of the single O-grid's; the
-// three-level case within 1 % of the two-level one; no orphans. Measured (18 Dec, one core):
-// single 129 x 97 St 0.1640, Cd 1.3228; two levels St 0.1629, Cd 1.3143 (-0.7 %, -0.6 %);
-// three levels St 0.1640, Cd 1.3207 (+0.7 %, +0.5 % against two).
+// three-level case within 1 % of the two-level one; no orphans. Measured (23 Dec, one core):
+// single 129 x 97 St 0.1639, Cd 1.3273; two levels St 0.1629, Cd 1.3189 (-0.6 %, -0.6 %);
+// three levels St 0.1640, Cd 1.3255 (+0.7 %, +0.5 % against two).
 //
 // Short form (CI): the single O-grid and two levels; three levels too with
 // CARENA_OVERSET_NESTED_SHORT=1 (a minute more than CI's time allows). Every grid with half the
