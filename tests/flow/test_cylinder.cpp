@@ -15,8 +15,9 @@
 // Short form (CI): 65 x 49 points (h twice the shipped grid's), t = 100, figures from t = 60
 // (six cycles). Measured there: St 0.1563 (-4.7 %), Cd 1.284, lift 0.270, against 0.1639,
 // 1.327, 0.314 on the shipped grid: a coarse grid sheds later, slower and weaker. The short
-// bands are the measured values +- 1.5x the coarse grid's departure from the shipped grid's
-// figures (St within 7 % of 0.164, Cd 1.21 to 1.41, lift 0.19 to 0.39), tight enough to fail
+// bands (St within 7 % of 0.164, Cd 1.21 to 1.41, lift 0.19 to 0.39) were set on 13 Dec about
+// that day's coarse-grid figures (St 0.1565, Cd 1.269, lift 0.264), about 1.5 times their
+// departure from the shipped grid's wide (St 1.5 x 4.5 % = 7 %); they are tight enough to fail
 // on the flaws this case caught (boundary cells fed too much inflow: Cd 1.48, St 0.175). The
 // towed-grid comparison is the issue's, 0.5 %, on the coarse grid.
 #include <gtest/gtest.h>

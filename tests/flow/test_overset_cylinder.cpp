@@ -13,15 +13,16 @@
 // Short form (CI): the single O-grid and two levels; three levels too with
 // CARENA_OVERSET_NESTED_SHORT=1 (a minute more than CI's time allows). Every grid with half the
 // points in each direction (the single O-grid's
-// short form, 65 x 49), t = 100, figures from t = 60. Measured (18 Dec): single St 0.1565,
-// Cd 1.2680; two levels St 0.1558, Cd 1.2625 (-0.45 %, -0.43 %); three levels St 0.1585,
-// Cd 1.2835 (+1.7 %, +1.7 % against two: the coarse wake box, h = 0.3, resolves the near wake
-// better than the coarse background there). Bands: two levels within 1 % of the single O-grid
+// short form, 65 x 49), t = 100, figures from t = 60. Measured (23 Dec): single St 0.1563,
+// Cd 1.2840; two levels St 0.1556, Cd 1.2778 (-0.45 %, -0.49 %). Three levels (18 Dec, before
+// the trapezoidal half-face flux at the wall moved every Cd by 0.3 to 1.3 %: single 0.1565,
+// 1.2680, two 0.1558, 1.2625): St 0.1585, Cd 1.2835 (+1.7 %, +1.7 % against two: the coarse wake
+// box, h = 0.3, resolves the near wake better than the coarse background there). Bands: two levels within 1 % of the single O-grid
 // (the issue's band, met on the coarse grids too), three within 2.5 % of two (the measured
 // departure times 1.5); a broken coupling moves St by tens of percent or stops the shedding.
 //
 // Mass imbalance of the fringes (interpolation does not conserve mass): measured 2.2e-3 (two)
-// and 1.2e-2 (three) of the through-flow on the short grids, 8.5e-4 and 3.3e-3 on the shipped
+// and 1.2e-2 (three) of the through-flow on the short grids, 8.4e-4 and 3.4e-3 on the shipped
 // ones; it falls at second order with h. Bounds: 1.5 times the measured, 2e-2 short, 5e-3 full.
 #include <gtest/gtest.h>
 
@@ -212,8 +213,8 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // overset_cylinder_towed*.toml, overset_cylinder_start*.toml): an impulsive start before the
 // wake sheds (t = 10 short, 30 full), mean Cx from t = 3 (short) or 10 (full). Seen from the
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
-// issue 3). Measured (18 Dec): short towed 1.26398, fixed 1.26428 (-0.024 %); full 1.12870,
-// 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (0.16 %
+// issue 3). Measured: short (23 Dec) towed 1.27732, fixed 1.27767 (-0.027 %); full (18 Dec,
+// before the trapezoidal half-face flux at the wall) 1.12870, 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (0.16 %
 // of Cx about its trend on the full grids; on the short run the trend's curvature dominates). With
 // the background's upstream boundary 5 D ahead of the body at the end (a 35 m long background), the
 // towed drag fell 3 % below the fixed one: the path needs room.
