@@ -17,9 +17,10 @@
 // Cd 1.2840; two levels St 0.1556, Cd 1.2778 (-0.45 %, -0.49 %). Three levels (18 Dec, before
 // the trapezoidal half-face flux at the wall moved every Cd by 0.3 to 1.3 %: single 0.1565,
 // 1.2680, two 0.1558, 1.2625): St 0.1585, Cd 1.2835 (+1.7 %, +1.7 % against two: the coarse wake
-// box, h = 0.3, resolves the near wake better than the coarse background there). Bands: two levels within 1 % of the single O-grid
-// (the band, met on the coarse grids too), three within 2.5 % of two (the measured
-// departure times 1.5); a broken coupling moves St by tens of percent or stops the shedding.
+// box, h = 0.3, resolves the near wake better than the coarse background there). Bands: two
+// levels within 1 % of the single O-grid (the band, met on the coarse grids too), three
+// within 2.5 % of two (the measured departure times 1.5); a broken coupling moves St by tens of
+// percent or stops the shedding.
 //
 // Mass imbalance of the fringes (interpolation does not conserve mass): measured 2.2e-3 (two)
 // and 1.2e-2 (three) of the through-flow on the short grids, 8.4e-4 and 3.4e-3 on the shipped
