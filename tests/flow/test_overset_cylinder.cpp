@@ -215,10 +215,11 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
 // wake sheds (t = 10 short, 30 full), mean Cx from t = 3 (short) or 10 (full). Seen from the
 // body the two are the same flow. Required: mean Cx within 0.5 % (the moving-grid band of
 // issue 3). Measured: short (23 Dec) towed 1.27732, fixed 1.27767 (-0.027 %); full (18 Dec,
-// before the trapezoidal half-face flux at the wall) 1.12870, 1.12915 (-0.040 %). The towed drag ripples as the body crosses the background's cells (0.16 %
-// of Cx about its trend on the full grids; on the short run the trend's curvature dominates). With
-// the background's upstream boundary 5 D ahead of the body at the end (a 35 m long background), the
-// towed drag fell 3 % below the fixed one: the path needs room.
+// before the trapezoidal half-face flux at the wall) 1.12870, 1.12915 (-0.040 %). The towed drag
+// ripples as the body crosses the background's cells (0.16 % of Cx about its trend on the full
+// grids; on the short run the trend's curvature dominates). With the background's upstream boundary
+// 5 D ahead of the body at the end (a 35 m long background), the towed drag fell 3 % below the
+// fixed one: the path needs room.
 TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   const bool full = testing::full_validation();
   const std::string suffix = full ? "" : "_short";
