@@ -62,24 +62,27 @@ Eigen::Vector3d Manufactured::source(const Eigen::Vector3d& x, double t) const {
   return fdot(t) * v + f(t) * (g * (stream + f(t) * v)) + nu * k.squaredNorm() * f(t) * v + gp;
 }
 
-grid::Block skewed_cube(int n) {
-  grid::Block b("cube", n, n, n);
-  const double pi = std::numbers::pi;
+grid::Block mapped_cube(const std::string& name, int n,
+                        const std::function<Eigen::Vector3d(double, double, double)>& map) {
+  grid::Block b(name, n, n, n);
+  const auto at = [n](int m) { return static_cast<double>(m) / (n - 1); };
   for (int kk = 0; kk < n; ++kk) {
     for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        const double xi = static_cast<double>(i) / (n - 1);
-        const double eta = static_cast<double>(j) / (n - 1);
-        const double zeta = static_cast<double>(kk) / (n - 1);
-        const double sx = (std::exp(1.2 * xi) - 1.0) / (std::exp(1.2) - 1.0);
-        const double sy = (std::exp(0.8 * eta) - 1.0) / (std::exp(0.8) - 1.0);
-        const Eigen::Vector3d p(sx + 0.06 * std::sin(pi * eta) * std::sin(pi * zeta) + 0.1 * sy,
-                                sy + 0.06 * std::sin(pi * xi) * std::sin(pi * zeta),
-                                zeta + 0.05 * std::sin(pi * xi) * std::sin(pi * eta) + 0.1 * sx);
-        b.set_point(i, j, kk, p);
-      }
+      for (int i = 0; i < n; ++i) b.set_point(i, j, kk, map(at(i), at(j), at(kk)));
     }
   }
+  return b;
+}
+
+grid::Block skewed_cube(int n) {
+  const double pi = std::numbers::pi;
+  grid::Block b = mapped_cube("cube", n, [pi](double xi, double eta, double zeta) {
+    const double sx = (std::exp(1.2 * xi) - 1.0) / (std::exp(1.2) - 1.0);
+    const double sy = (std::exp(0.8 * eta) - 1.0) / (std::exp(0.8) - 1.0);
+    return Eigen::Vector3d(sx + 0.06 * std::sin(pi * eta) * std::sin(pi * zeta) + 0.1 * sy,
+                           sy + 0.06 * std::sin(pi * xi) * std::sin(pi * zeta),
+                           zeta + 0.05 * std::sin(pi * xi) * std::sin(pi * eta) + 0.1 * sx);
+  });
   for (int face = 0; face < 6; ++face) {
     b.set_face(static_cast<grid::Face>(face), grid::BoundaryKind::Wall, "mms");
   }

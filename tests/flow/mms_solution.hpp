@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "flow/geometry.hpp"
@@ -30,6 +32,11 @@ struct Manufactured {
   /// S = du/dt + (u.grad)u - nu lap u + grad p.
   Eigen::Vector3d source(const Eigen::Vector3d& x, double t) const;
 };
+
+/// A block of n^3 points named `name`, point (i, j, k) at map(xi, eta, zeta) with each of the
+/// three running from 0 to 1 over the block's points; no patches.
+grid::Block mapped_cube(const std::string& name, int n,
+                        const std::function<Eigen::Vector3d(double, double, double)>& map);
 
 /// n^3 points on the unit cube, stretched toward x = 0 and y = 0 and sheared/warped so that no
 /// grid line is straight or orthogonal inside. Every face is a "mms" patch.

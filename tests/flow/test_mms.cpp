@@ -264,26 +264,16 @@ TEST(FlowMms, DISABLED_SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
 /// shift by 0.1 across x) and warped, so that no grid line inside is straight or orthogonal to
 /// another; the x faces stay planes, both a patch "x".
 grid::Block skewed_channel(int n) {
-  grid::Block b("channel", n, n, n);
   const double pi = std::numbers::pi;
-  for (int kk = 0; kk < n; ++kk) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        const double xi = static_cast<double>(i) / (n - 1);
-        const double eta = static_cast<double>(j) / (n - 1);
-        const double zeta = static_cast<double>(kk) / (n - 1);
-        const double sx = (std::exp(1.2 * xi) - 1.0) / (std::exp(1.2) - 1.0);
-        const double bump = std::sin(pi * xi);  // zero on the x faces
-        const Eigen::Vector3d p(
-            sx + 0.06 * bump * std::sin(2.0 * pi * eta) * std::cos(2.0 * pi * zeta),
-            eta + 0.25 * std::sin(2.0 * pi * eta) / (2.0 * pi) + 0.1 * sx +
-                0.05 * bump * std::sin(2.0 * pi * zeta),
-            zeta + 0.25 * std::sin(2.0 * pi * zeta) / (2.0 * pi) + 0.1 * sx +
-                0.05 * bump * std::sin(2.0 * pi * eta));
-        b.set_point(i, j, kk, p);
-      }
-    }
-  }
+  grid::Block b = test::mapped_cube("channel", n, [pi](double xi, double eta, double zeta) {
+    const double sx = (std::exp(1.2 * xi) - 1.0) / (std::exp(1.2) - 1.0);
+    const double bump = std::sin(pi * xi);  // zero on the x faces
+    return Eigen::Vector3d(sx + 0.06 * bump * std::sin(2.0 * pi * eta) * std::cos(2.0 * pi * zeta),
+                           eta + 0.25 * std::sin(2.0 * pi * eta) / (2.0 * pi) + 0.1 * sx +
+                               0.05 * bump * std::sin(2.0 * pi * zeta),
+                           zeta + 0.25 * std::sin(2.0 * pi * zeta) / (2.0 * pi) + 0.1 * sx +
+                               0.05 * bump * std::sin(2.0 * pi * eta));
+  });
   b.set_face(grid::Face::IMin, grid::BoundaryKind::Inflow, "x");
   b.set_face(grid::Face::IMax, grid::BoundaryKind::Inflow, "x");
   for (int face = 2; face < 6; ++face) {
