@@ -1,6 +1,6 @@
 carena_add_part(overset block_view.cpp trilinear.cpp point_tree.cpp cell_locator.cpp
   triangle_tree.cpp wall_surface.cpp hole_cutter.cpp donor_search.cpp classifier.cpp
-  connectivity.cpp assembler.cpp lagged_assembler.cpp surface_weights.cpp)
+  connectivity.cpp assembler.cpp lagged_assembler.cpp reweight.cpp surface_weights.cpp)
 target_link_libraries(carena_overset PUBLIC carena_core carena_grid carena_io nanoflann::nanoflann
   Threads::Threads)
 # Eigen's fixed-size algebra runs some 100 times slower unoptimised, which would make the

@@ -15,6 +15,33 @@ Eigen::Vector3d centre(const CellPoints& x) {
 }
 }  // namespace
 
+std::array<bool, 3> seams(const BlockView& block, const Eigen::AlignedBox3d& bounds) {
+  // An O-grid's first and last planes in i at the same points: their cells are neighbours
+  // across the seam.
+  const std::array<int, 3> nc{block.dims[0] - 1, block.dims[1] - 1, block.dims[2] - 1};
+  const double same = 1e-12 * bounds.diagonal().norm();
+  std::array<bool, 3> seam{false, false, false};
+  for (std::size_t d = 0; d < 3; ++d) {
+    if (nc[d] < 2) continue;
+    bool coincide = true;
+    const std::size_t ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
+    for (int b = 0; b < block.dims[tb] && coincide; ++b) {
+      for (int a = 0; a < block.dims[ta] && coincide; ++a) {
+        std::array<int, 3> lo{}, hi{};
+        lo[d] = 0;
+        hi[d] = nc[d];
+        lo[ta] = hi[ta] = a;
+        lo[tb] = hi[tb] = b;
+        coincide = (block.point(block.index(lo[0], lo[1], lo[2])) -
+                    block.point(block.index(hi[0], hi[1], hi[2])))
+                       .norm() <= same;
+      }
+    }
+    seam[d] = coincide;
+  }
+  return seam;
+}
+
 CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
   const std::size_t n = block_.size();
   for (std::size_t p = 0; p < n; ++p) bounds_.extend(block_.point(p));
@@ -22,27 +49,7 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
   bounds_.min().array() -= pad;
   bounds_.max().array() += pad;
   const std::array<int, 3> nc{block_.dims[0] - 1, block_.dims[1] - 1, block_.dims[2] - 1};
-  // Seams (an O-grid's first and last planes in i at the same points): their cells are
-  // neighbours across the seam.
-  const double same = 1e-12 * bounds_.diagonal().norm();
-  for (std::size_t d = 0; d < 3; ++d) {
-    if (nc[d] < 2) continue;
-    bool coincide = true;
-    const std::size_t ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
-    for (int b = 0; b < block_.dims[tb] && coincide; ++b) {
-      for (int a = 0; a < block_.dims[ta] && coincide; ++a) {
-        std::array<int, 3> lo{}, hi{};
-        lo[d] = 0;
-        hi[d] = nc[d];
-        lo[ta] = hi[ta] = a;
-        lo[tb] = hi[tb] = b;
-        coincide = (block_.point(block_.index(lo[0], lo[1], lo[2])) -
-                    block_.point(block_.index(hi[0], hi[1], hi[2])))
-                       .norm() <= same;
-      }
-    }
-    seam_[d] = coincide;
-  }
+  seam_ = seams(block_, bounds_);
   std::array<int, 3> s{};
   for (std::size_t d = 0; d < 3; ++d) s[d] = std::max(1, std::min(stride, nc[d] / 2));
   // Seed centres, then the rejection radius: a point inside cell c lies within the cell's
@@ -75,13 +82,18 @@ CellLocator::CellLocator(const BlockView& block, int stride) : block_(block) {
 }
 
 bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hit) const {
-  const std::array<int, 3> nc{block_.dims[0] - 1, block_.dims[1] - 1, block_.dims[2] - 1};
-  std::array<int, 3> c = block_.cell_ijk(static_cast<std::size_t>(start));
+  return walk_to_cell(block_, seam_, p, start, hit);
+}
+
+bool walk_to_cell(const BlockView& block, const std::array<bool, 3>& seam, const Eigen::Vector3d& p,
+                  std::int64_t start, CellHit& hit) {
+  const std::array<int, 3> nc{block.dims[0] - 1, block.dims[1] - 1, block.dims[2] - 1};
+  std::array<int, 3> c = block.cell_ijk(static_cast<std::size_t>(start));
   const int max_steps = 24 + 2 * (nc[0] + nc[1] + nc[2]) / 8;
   std::int64_t previous = -1;
   for (int step = 0; step < max_steps; ++step) {
-    const std::size_t cell = block_.cell_index(c[0], c[1], c[2]);
-    const CellPoints x = block_.cell_points(cell);
+    const std::size_t cell = block.cell_index(c[0], c[1], c[2]);
+    const CellPoints x = block.cell_points(cell);
     Eigen::AlignedBox3d box;
     for (const auto& q : x) box.extend(q);
     const double margin = 0.1 * box.diagonal().norm();
@@ -96,8 +108,8 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
       inv.uvw = half + trilinear_jacobian(x, half).partialPivLu().solve(p - trilinear_map(x, half));
       if (!inv.uvw.allFinite()) return false;
     }
-    if (inv.converged && inside_unit_cube(inv.uvw, kInsideEps)) {
-      settle(p, c, inv.uvw, hit);
+    if (inv.converged && inside_unit_cube(inv.uvw, kCellInsideEps)) {
+      hit = settle(block, seam, p, c, inv.uvw);
       return true;
     }
     bool moved = false;
@@ -105,14 +117,14 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
     for (std::size_t d = 0; d < 3; ++d) {
       const double u = inv.uvw[static_cast<Eigen::Index>(d)];
       int delta = 0;
-      if (u > 1.0 + kInsideEps) delta = std::max(1, static_cast<int>(std::floor(u)));
-      if (u < -kInsideEps) delta = std::min(-1, static_cast<int>(std::ceil(u)) - 1);
+      if (u > 1.0 + kCellInsideEps) delta = std::max(1, static_cast<int>(std::floor(u)));
+      if (u < -kCellInsideEps) delta = std::min(-1, static_cast<int>(std::ceil(u)) - 1);
       delta = std::clamp(delta, -8, 8);
       next[d] = std::clamp(c[d] + delta, 0, nc[d] - 1);
       moved = moved || next[d] != c[d];
     }
     if (!moved) return false;  // the point lies beyond the block's boundary
-    const auto next_cell = static_cast<std::int64_t>(block_.cell_index(next[0], next[1], next[2]));
+    const auto next_cell = static_cast<std::int64_t>(block.cell_index(next[0], next[1], next[2]));
     if (next_cell == previous) {
       // Two cells sending the point to each other: it sits on their shared face, within the
       // Newton tolerance. The lower of the two takes it if it is inside by the looser
@@ -120,14 +132,14 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
       constexpr double kLoose = 1e-6;
       if (next_cell < static_cast<std::int64_t>(cell)) {
         const Inversion lower =
-            invert_trilinear(block_.cell_points(static_cast<std::size_t>(next_cell)), p);
+            invert_trilinear(block.cell_points(static_cast<std::size_t>(next_cell)), p);
         if (lower.converged && inside_unit_cube(lower.uvw, kLoose)) {
-          settle(p, next, lower.uvw.cwiseMax(0.0).cwiseMin(1.0), hit, kLoose);
+          hit = settle(block, seam, p, next, lower.uvw.cwiseMax(0.0).cwiseMin(1.0), kLoose);
           return true;
         }
       }
       if (inv.converged && inside_unit_cube(inv.uvw, kLoose)) {
-        settle(p, c, inv.uvw.cwiseMax(0.0).cwiseMin(1.0), hit, kLoose);
+        hit = settle(block, seam, p, c, inv.uvw.cwiseMax(0.0).cwiseMin(1.0), kLoose);
         return true;
       }
       return false;
@@ -138,8 +150,8 @@ bool CellLocator::walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hi
   return false;
 }
 
-void CellLocator::settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw,
-                         CellHit& hit, double eps) const {
+CellHit settle(const BlockView& block, const std::array<bool, 3>& seam, const Eigen::Vector3d& p,
+               std::array<int, 3> c, Eigen::Vector3d uvw, double eps) {
   // A point on a face that two cells share (within the inside tolerance) belongs to the lower
   // one in each direction (across a seam, the last cell), so that the donor cell and its
   // weights depend on the point alone, not on where the walk came from (a warm start, the
@@ -147,18 +159,20 @@ void CellLocator::settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::
   // for bit.
   for (std::size_t d = 0; d < 3; ++d) {
     if (uvw[static_cast<Eigen::Index>(d)] > eps) continue;
-    if (c[d] == 0 && !seam_[d]) continue;
+    if (c[d] == 0 && !seam[d]) continue;
     std::array<int, 3> lower = c;
-    lower[d] = c[d] == 0 ? block_.dims[d] - 2 : c[d] - 1;
+    lower[d] = c[d] == 0 ? block.dims[d] - 2 : c[d] - 1;
     const Inversion inv =
-        invert_trilinear(block_.cell_points(block_.cell_index(lower[0], lower[1], lower[2])), p);
+        invert_trilinear(block.cell_points(block.cell_index(lower[0], lower[1], lower[2])), p);
     if (inv.converged && inside_unit_cube(inv.uvw, eps)) {
       c = lower;
       uvw = inv.uvw;
     }
   }
-  hit.cell = static_cast<std::int64_t>(block_.cell_index(c[0], c[1], c[2]));
+  CellHit hit;
+  hit.cell = static_cast<std::int64_t>(block.cell_index(c[0], c[1], c[2]));
   hit.uvw = uvw;
+  return hit;
 }
 
 bool CellLocator::find(const Eigen::Vector3d& p, std::int64_t hint, CellHit& hit) const {

@@ -15,10 +15,27 @@
 
 namespace carena::overset {
 
+/// Per direction, whether the block's first and last point planes coincide (an O-grid's seam,
+/// to 1e-12 of the diagonal of `bounds`, the block's bounding box).
+std::array<bool, 3> seams(const BlockView& block, const Eigen::AlignedBox3d& bounds);
+
 struct CellHit {
   std::int64_t cell = -1;
   Eigen::Vector3d uvw{0.5, 0.5, 0.5};
 };
+
+/// Parametric tolerance of "inside a cell".
+inline constexpr double kCellInsideEps = 1e-9;
+
+/// The hit for p found in cell c at uvw, moved to a lower neighbour where p lies on their
+/// shared face (within eps; across a seam, the last cell): the donor cell and its weights then
+/// depend on the point alone, not on where a walk came from.
+CellHit settle(const BlockView& block, const std::array<bool, 3>& seam, const Eigen::Vector3d& p,
+               std::array<int, 3> c, Eigen::Vector3d uvw, double eps = kCellInsideEps);
+
+/// The stencil walk from cell `start` (CellLocator::walk) on a block with these seams.
+bool walk_to_cell(const BlockView& block, const std::array<bool, 3>& seam, const Eigen::Vector3d& p,
+                  std::int64_t start, CellHit& hit);
 
 class CellLocator {
  public:
@@ -33,13 +50,9 @@ class CellLocator {
   /// Walks from one cell; false when the walk leaves the block or stalls.
   bool walk(const Eigen::Vector3d& p, std::int64_t start, CellHit& hit) const;
 
-  static constexpr double kInsideEps = 1e-9;
+  static constexpr double kInsideEps = kCellInsideEps;
 
  private:
-  /// The hit for p found in cell c at uvw, moved to a lower neighbour where p lies on their
-  /// shared face.
-  void settle(const Eigen::Vector3d& p, std::array<int, 3> c, Eigen::Vector3d uvw, CellHit& hit,
-              double eps = kInsideEps) const;
   std::array<bool, 3> seam_{false, false, false};  ///< first and last planes coincide
   BlockView block_;
   Eigen::AlignedBox3d bounds_;

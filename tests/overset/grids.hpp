@@ -121,6 +121,7 @@ inline void expect_same(const std::vector<BlockView>& views, const Connectivity&
               x.clean != y.clean ||
               std::abs(a.interpolate(x, field) - b.interpolate(y, field)) > 1e-12;
   }
+  EXPECT_EQ(differ, 0u);
   EXPECT_EQ(a.orphans.size(), b.orphans.size());
 }
 
