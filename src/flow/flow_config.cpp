@@ -199,7 +199,9 @@ const bool declared = [] {
                                   "step's connectivity in its own thread during this step, "
                                   "from the positions the motion gives at t + dt (the same "
                                   "connectivity as a direct assembly; a step of another dt "
-                                  "assembles directly)"))
+                                  "assembles directly); for a body moved by the flow, at a "
+                                  "forecast of its pose, reweighted at the true one "
+                                  "(docs/overset.md)"))
             .add(KeySpec::boolean("write_connectivity", true,
                                   "write overset/receptors.csv and overset/orphans.csv")));
   r.add(SectionSchema("flow.cavity_check",

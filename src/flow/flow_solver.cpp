@@ -98,11 +98,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
     connectivity_ = assembler_.assemble(overset_views(uncut, settings_.overset));
     // The lagged assembler starts from this state: its group connectivity is then cached from
     // the same positions (those as built) as the direct one's, also after a restart.
-    // (not for a computed motion: its positions at t + dt are known only once the step to t
-    // is done)
-    bool prescribed = true;
-    for (const GridMotion& m : motions_) prescribed = prescribed && m.prescribed();
-    if (settings_.overset.lagged && any_moves && !one_motion && prescribed)
+    // (a computed motion's positions at t + dt are known only once the step to t is done: its
+    // lagged assembly is for a forecast pose, reweighted at the true one)
+    for (const GridMotion& m : motions_) computed_motion_ = computed_motion_ || !m.prescribed();
+    if (settings_.overset.lagged && any_moves && !one_motion)
       lagged_ = std::make_unique<overset::LaggedAssembler>(assembler_);
     overset_ = OversetRows(uncut, geo_.layout(), connectivity_, origin_);
     bcs_.set_overset(&overset_);

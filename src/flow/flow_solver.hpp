@@ -233,6 +233,9 @@ class FlowSolver {
   /// Relative motion: steps whose connectivity came from the lagged assembly (foreseen) and
   /// steps assembled directly, over the run.
   long lagged_assemblies() const { return lagged_hits_; }
+  /// Motions computed as the run goes (a body moved by the flow): lagged assemblies made for a
+  /// forecast pose that reweighting refused (the step then assembled directly).
+  long lagged_refused() const { return lagged_refused_; }
   /// Waits for a foreseen assembly still running and drops it (a run that stops early).
   void end_lagged_assembly();
   long direct_assemblies() const { return direct_assemblies_; }
@@ -295,6 +298,13 @@ class FlowSolver {
   void reassemble(double t, bool fill, std::optional<double> next = std::nullopt);
   /// The blocks that move, as built, placed in `to` where the motion has them at time t.
   void place_moving_blocks(double t, grid::Grid& to) const;
+  /// The same where the motions are foreseen at time t: a prescribed motion's own positions,
+  /// a computed one's forecast pose (forecast_poses).
+  void place_foreseen_blocks(double t, const std::vector<RigidPose>& poses, grid::Grid& to) const;
+  /// Every motion's pose at a later time t, extrapolated quadratically in time from the last
+  /// three placements (the rotation in the chart of the newest one); none before there are
+  /// three.
+  std::optional<std::vector<RigidPose>> forecast_poses(double t) const;
   /// Moves the grid to its position at time t and sets the grid velocity of every point.
   void place_grid(double t);
   /// Throws carena::NumericalError naming step, outer iteration, block, point (i, j, k),
@@ -333,7 +343,16 @@ class FlowSolver {
   std::unique_ptr<overset::LaggedAssembler> lagged_;
   grid::Grid ahead_;
   double lagged_time_ = 0.0;
-  long lagged_hits_ = 0, direct_assemblies_ = 0;
+  long lagged_hits_ = 0, direct_assemblies_ = 0, lagged_refused_ = 0;
+  /// A computed motion among them: the lagged assembly runs for forecast poses, and the
+  /// connectivity it gives is reweighted at the pose the step has (overset::reweight).
+  bool computed_motion_ = false;
+  bool lagged_forecast_ = false;  ///< the assembly running is for forecast poses
+  struct Placement {
+    double time = 0.0;
+    std::vector<RigidPose> poses;  ///< of every motion
+  };
+  std::vector<Placement> placements_;  ///< the last three assemblies' placements, oldest first
   long uncovered_ = 0;  ///< points that were holes and are not (relative motion), all steps
   long uncovered_at_once_ = 0;
   struct Carried {

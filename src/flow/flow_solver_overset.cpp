@@ -1,15 +1,88 @@
 // The overset part of FlowSolver's time step (docs/overset.md): the moving blocks placed at a
 // time, the connectivity assembled again (directly, or taken from the lagged assembler that
 // foresaw this time), and the fields carried onto the new fringes.
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstddef>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "core/log.hpp"
 #include "flow/flow_solver.hpp"
+#include "overset/reweight.hpp"
 
 namespace carena::flow {
+
+namespace {
+
+/// Quadratic extrapolation in time of three poses (times t[0] < t[1] < t[2]) to time `at`: the
+/// origin and velocities by Lagrange's weights, the rotation in the chart of the newest, R =
+/// R_2 exp(sum_i l_i log(R_2^T R_i)).
+RigidPose extrapolate(const std::array<double, 3>& t, const std::array<const RigidPose*, 3>& q,
+                      double at) {
+  std::array<double, 3> l{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    l[i] = 1.0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (j != i) l[i] *= (at - t[j]) / (t[i] - t[j]);
+    }
+  }
+  RigidPose out;
+  out.origin.setZero();
+  out.velocity.setZero();
+  out.angular_velocity.setZero();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.origin += l[i] * q[i]->origin;
+    out.velocity += l[i] * q[i]->velocity;
+    out.angular_velocity += l[i] * q[i]->angular_velocity;
+    if (i < 2) {
+      const Eigen::AngleAxisd r(Eigen::Matrix3d(q[2]->rotation.transpose() * q[i]->rotation));
+      a += l[i] * r.angle() * r.axis();
+    }
+  }
+  const double angle = a.norm();
+  out.rotation = q[2]->rotation;
+  if (angle > 0.0)
+    out.rotation = out.rotation * Eigen::AngleAxisd(angle, a / angle).toRotationMatrix();
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<RigidPose>> FlowSolver::forecast_poses(double t) const {
+  if (placements_.size() < 3) return std::nullopt;
+  const auto& p = placements_;
+  const std::size_t n = p.size();
+  const std::array<double, 3> times{p[n - 3].time, p[n - 2].time, p[n - 1].time};
+  if (!(times[0] < times[1] && times[1] < times[2] && times[2] < t)) return std::nullopt;
+  std::vector<RigidPose> out;
+  for (std::size_t k = 0; k < motions_.size(); ++k) {
+    out.push_back(
+        extrapolate(times, {&p[n - 3].poses[k], &p[n - 2].poses[k], &p[n - 1].poses[k]}, t));
+  }
+  return out;
+}
+
+void FlowSolver::place_foreseen_blocks(double t, const std::vector<RigidPose>& poses,
+                                       grid::Grid& to) const {
+  for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
+    if (uncut_motion_[gb] < 0) continue;
+    const auto k = static_cast<std::size_t>(uncut_motion_[gb]);
+    const GridMotion& m = motions_[k];
+    const grid::Block& from = built_.blocks[gb];
+    grid::Block& b = to.blocks[gb];
+    for (std::size_t p = 0; p < from.size(); ++p) {
+      const Eigen::Vector3d x0(from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]);
+      // a prescribed motion as place_moving_blocks has it (the same bits)
+      const Eigen::Vector3d x =
+          m.prescribed() ? m.position(x0, t)
+                         : Eigen::Vector3d(poses[k].origin + poses[k].rotation * (x0 - m.centre));
+      for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
+    }
+  }
+}
 
 void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
   for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
@@ -36,15 +109,38 @@ void FlowSolver::end_lagged_assembly() {
 void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time) {
   if (moving_.empty()) return;
   place_moving_blocks(t, placed_);
+  if (computed_motion_) {
+    Placement now{t, {}};
+    for (const GridMotion& m : motions_) now.poses.push_back(m.pose(t));
+    // a restart (or a set_initial) begins the history again
+    if (!placements_.empty() && !(placements_.back().time < t)) placements_.clear();
+    placements_.push_back(std::move(now));
+    if (placements_.size() > 3) placements_.erase(placements_.begin());
+  }
   bool foreseen = false;
   if (lagged_ && lagged_->pending()) {
-    // The positions are a function of time alone, so a connectivity assembled for this very
-    // time is the one a direct call would give.
+    // Prescribed positions are a function of time alone, so a connectivity assembled for this
+    // very time is the one a direct call would give. One assembled for forecast poses is
+    // given the weights of the true ones, if they are near enough (overset::reweight).
     auto timed = timers_.scope("overset assembly: of it, waiting for the lagged one");
     overset::Connectivity c = lagged_->wait();
-    if (lagged_time_ == t) {
+    if (lagged_time_ == t && !lagged_forecast_) {
       connectivity_ = std::move(c);
       foreseen = true;
+    } else if (lagged_time_ == t) {
+      const overset::Reweighting w = overset::reweight(c, overset_views(ahead_, settings_.overset),
+                                                       overset_views(placed_, settings_.overset));
+      if (w.accepted) {
+        connectivity_ = std::move(c);
+        foreseen = true;
+      } else {
+        if (lagged_refused_++ == 0) {
+          log().info(
+              "overset: the lagged assembly's forecast at t = {} was refused ({}); the "
+              "step assembles directly (not logged again)",
+              t, w.reason);
+        }
+      }
     }
   }
   if (foreseen) {
@@ -55,10 +151,19 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     ++direct_assemblies_;
   }
   if (lagged_ && next_time) {
-    if (ahead_.blocks.empty()) ahead_ = built_;
-    place_moving_blocks(*next_time, ahead_);
-    lagged_time_ = *next_time;
-    lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
+    std::optional<std::vector<RigidPose>> poses;
+    if (computed_motion_) poses = forecast_poses(*next_time);
+    if (!computed_motion_ || poses) {
+      if (ahead_.blocks.empty()) ahead_ = built_;
+      if (poses) {
+        place_foreseen_blocks(*next_time, *poses, ahead_);
+      } else {
+        place_moving_blocks(*next_time, ahead_);
+      }
+      lagged_time_ = *next_time;
+      lagged_forecast_ = poses.has_value();
+      lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates
+    }
   }
   std::optional<Timers::Scope> rows_timer;
   rows_timer.emplace(timers_, "overset assembly: of it, interpolation rows");

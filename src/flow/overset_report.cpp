@@ -154,7 +154,11 @@ void FringeHistory::report(Summary& summary, const FlowSolver& solver) const {
     summary.set("overset_lagged_assemblies", static_cast<double>(solver.lagged_assemblies()), "-",
                 "steps whose connectivity the lagged assembly had ready");
     summary.set("overset_direct_assemblies", static_cast<double>(solver.direct_assemblies()), "-",
-                "connectivities assembled in the step (start, restart, unforeseen dt)");
+                "connectivities assembled in the step (start, restart, unforeseen dt, a "
+                "refused forecast)");
+    summary.set("overset_lagged_refused", static_cast<double>(solver.lagged_refused()), "-",
+                "lagged assemblies for a forecast pose (a body moved by the flow) refused as "
+                "too far from the pose the step had, or with a receptor outside its donor cell");
   }
   summary.set("fringe_imbalance_max", max_, "-",
               "largest net mass flux through the inner fringes over their through-flow, as the "

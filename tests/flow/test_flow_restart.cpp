@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -156,6 +157,66 @@ TEST(FlowRestart, SigkilledRunOfABodyMovedByTheFlowResumesBitForBit) {
   expect_resume_reproduces(
       std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_overset_body.toml",
       "overset_body", {"body/state", "body/pose", "body/integrator", "body/grid_nu"});
+}
+
+/// A value from summary.json ("key": {"value": v, ...}); NaN when absent.
+double summary_value(const fs::path& file, const std::string& key) {
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string head = "\"" + key + "\": {\"value\": ";
+  const auto at = text.find(head);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(text.substr(at + head.size()));
+}
+
+TEST(FlowRestart, LaggedAssemblyOfABodyMovedByTheFlowGivesTheDirectResultBitForBit) {
+  // The body of the previous test: its pose at t + dt is known only once the step to t is
+  // done, so the lagged assembly runs for a forecast pose (quadratic in time from the last three
+  // placements) and is then reweighted at the pose the step has (overset::reweight). Where the
+  // classification agrees, that is the direct assembly bit for bit: the last checkpoint (fields,
+  // body state) and bodies.csv equal those of the run assembled directly every step.
+  const std::string file =
+      std::string(CARENA_SOURCE_DIR) + "/tests/flow/cases/restart_overset_body.toml";
+  const fs::path root =
+      fs::path(CARENA_BINARY_DIR) / "test-output" / "flow-restart" / "lagged_body";
+  fs::remove_all(root);
+  const fs::path lagged = root / "lagged", direct = root / "direct";
+  ASSERT_EQ(wait_for(spawn(run_args(lagged, false, file))), 0);
+  auto args = run_args(direct, false, file);
+  args.insert(args.end(), {"--set", "flow.overset.lagged=false"});
+  ASSERT_EQ(wait_for(spawn(args)), 0);
+  const auto a = io::read_latest_checkpoint(lagged / "checkpoints");
+  const auto b = io::read_latest_checkpoint(direct / "checkpoints");
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->step(), 120);
+  EXPECT_EQ(a->time(), b->time());
+  for (const auto& [name, array] : b->arrays()) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(a->contains(name));
+    if (array.is_real()) {
+      EXPECT_EQ(a->reals(name, array.shape), b->reals(name, array.shape));
+    } else {
+      EXPECT_EQ(a->integers(name, array.shape), b->integers(name, array.shape));
+    }
+  }
+  const auto text = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(text(lagged / "bodies.csv"), text(direct / "bodies.csv"));
+  // 121 assemblies: set_initial, then a step each. Lagged from step 3 (three placements make a
+  // forecast) up to step 118 (the last two steps end the run, not foreseen). The impulsive
+  // release makes the first steps' motion rough: 3 forecasts are refused there (measured
+  // 2026-12-24; the rest of the run none); a run assembled directly every step has none lagged.
+  const double hits = summary_value(lagged / "summary.json", "overset_lagged_assemblies");
+  const double refused = summary_value(lagged / "summary.json", "overset_lagged_refused");
+  EXPECT_GE(hits, 110.0);
+  EXPECT_LE(refused, 6.0);
+  // the refused steps assembled directly, as did set_initial, steps 1 and 2 and the last two
+  EXPECT_EQ(summary_value(lagged / "summary.json", "overset_direct_assemblies"), 5.0 + refused);
+  EXPECT_EQ(hits + 5.0 + refused, 121.0);
+  EXPECT_EQ(summary_value(direct / "summary.json", "overset_lagged_assemblies"), 0.0);
+  EXPECT_EQ(summary_value(direct / "summary.json", "overset_direct_assemblies"), 121.0);
 }
 
 TEST(FlowRestart, ResumeWithoutCheckpointsIsAClearError) {
