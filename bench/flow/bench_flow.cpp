@@ -9,6 +9,8 @@
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <map>
+#include <string>
 
 #include "core/log.hpp"
 #include "flow/box_grid.hpp"
@@ -46,6 +48,7 @@ void cavity_step(benchmark::State& state) {
   for (int k = 0; k < 2; ++k) solver.step();
   double outer = 0.0, pressure = 0.0, momentum = 0.0, seconds = 0.0;
   long steps = 0;
+  const std::map<std::string, carena::Timers::Record> untimed = solver.timers().records();
   for (auto _ : state) {
     // processor time: on a shared machine the wall clock also counts waiting for a core
     const std::clock_t start = std::clock();
@@ -62,6 +65,12 @@ void cavity_step(benchmark::State& state) {
   state.counters["pressure_iterations"] = pressure / static_cast<double>(steps);
   state.counters["momentum_iterations"] = momentum / static_cast<double>(steps);
   state.counters["us_per_point_step"] = 1e6 * seconds / (points * static_cast<double>(steps));
+  // Each stage's share, from its wall-clock timer (the timed steps only), in the same unit.
+  for (const auto& [name, record] : solver.timers().records()) {
+    const auto before = untimed.find(name);
+    const double spent = record.seconds - (before == untimed.end() ? 0.0 : before->second.seconds);
+    state.counters["us_" + name] = 1e6 * spent / (points * static_cast<double>(steps));
+  }
 }
 
 // 25^3 = 15.6k, 40^3 = 64k, 64^3 = 262k, 100^3 = 1M points; a few steps each (the largest
