@@ -8,6 +8,8 @@
 // sizes).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <map>
 #include <string>
@@ -15,6 +17,9 @@
 #include "core/log.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/linear_solver.hpp"
+#include "flow/petsc_session.hpp"
+#include "flow/sparse_rows.hpp"
 
 namespace {
 
@@ -83,6 +88,99 @@ BENCHMARK(cavity_step)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// References for the growth of the cost per point with N that owes nothing to the flow solver's
+// algorithm: on the same n^3 points, the 7-point Laplacian (identity rows on the boundary)
+// multiplied by a vector (carena's SparseRows, a memory-bound stream), and solved by GMRES with
+// BoomerAMG at hypre's defaults (the pressure solver's settings in cavity_step) to 1e-6 from
+// zero, the AMG set-up excluded. A bounded iteration count and a cost per point and
+// iteration that grows as the flow step's does would put the growth in the machine's memory
+// hierarchy rather than in carena's own loops.
+carena::flow::SparseRows laplacian(int n) {
+  const auto at = [n](int i, int j, int k) {
+    return static_cast<long>(i) + static_cast<long>(n) * (j + static_cast<long>(n) * k);
+  };
+  carena::flow::SparseRows a(static_cast<std::size_t>(n) * n * n);
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        a.begin_row(static_cast<std::size_t>(at(i, j, k)));
+        if (i == 0 || j == 0 || k == 0 || i == n - 1 || j == n - 1 || k == n - 1) {
+          a.add(at(i, j, k), 1.0);
+          continue;
+        }
+        a.add(at(i, j, k), 6.0);
+        for (const long m : {at(i - 1, j, k), at(i + 1, j, k), at(i, j - 1, k), at(i, j + 1, k),
+                             at(i, j, k - 1), at(i, j, k + 1)}) {
+          a.add(m, -1.0);
+        }
+      }
+    }
+  }
+  a.finish();
+  return a;
+}
+
+void reference_matvec(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const carena::flow::SparseRows a = laplacian(n);
+  std::vector<double> x(a.rows(), 1.0), y;
+  for (std::size_t q = 0; q < x.size(); ++q) x[q] = 1.0 + 1e-3 * static_cast<double>(q % 97);
+  double seconds = 0.0;
+  long products = 0;
+  for (auto _ : state) {
+    const std::clock_t start = std::clock();
+    for (int r = 0; r < 20; ++r) a.multiply(x, y);
+    seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    products += 20;
+    benchmark::DoNotOptimize(y.data());
+  }
+  const auto points = static_cast<double>(a.rows());
+  state.counters["points"] = points;
+  state.counters["us_per_point_product"] = 1e6 * seconds / (points * static_cast<double>(products));
+}
+
+void reference_amg_solve(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  carena::flow::PetscSession::ensure();
+  const carena::flow::SparseRows a = laplacian(n);
+  carena::flow::LinearSolverSettings settings;
+  settings.ksp = "gmres";
+  settings.pc = "hypre";
+  settings.rtol = 1e-6;
+  carena::flow::LinearSolver solver("reference", settings);
+  solver.set_matrix(a);
+  std::vector<double> b(a.rows()), x(a.rows(), 0.0);
+  for (std::size_t q = 0; q < b.size(); ++q) b[q] = std::sin(0.37 * static_cast<double>(q));
+  (void)solver.solve(b, x);  // the set-up
+  double seconds = 0.0, iterations = 0.0;
+  for (auto _ : state) {
+    std::fill(x.begin(), x.end(), 0.0);
+    const std::clock_t start = std::clock();
+    const auto r = solver.solve(b, x);
+    seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    iterations += r.iterations;
+  }
+  const auto points = static_cast<double>(a.rows());
+  state.counters["points"] = points;
+  state.counters["iterations"] = iterations / static_cast<double>(state.iterations());
+  state.counters["us_per_point_iteration"] = 1e6 * seconds / (points * iterations);
+}
+
+BENCHMARK(reference_matvec)
+    ->Arg(25)
+    ->Arg(40)
+    ->Arg(64)
+    ->Arg(100)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(reference_amg_solve)
+    ->Arg(25)
+    ->Arg(40)
+    ->Arg(64)
+    ->Arg(100)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
