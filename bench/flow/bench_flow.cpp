@@ -4,8 +4,8 @@
 // correction), n^3 points, dt = 0.5 h (a Courant number of about 0.5 under the lid), started
 // from rest with two untimed steps; each timed iteration is one step with its outer iterations.
 // Counters: points, outer iterations per step, pressure and momentum Krylov iterations per outer
-// iteration, and processor microseconds per point and step (the figure to compare across
-// sizes).
+// iteration, processor microseconds per point and step (the figure to compare across sizes),
+// and each stage's wall-clock microseconds per point and step (us_<stage>).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -70,7 +70,8 @@ void cavity_step(benchmark::State& state) {
   state.counters["pressure_iterations"] = pressure / static_cast<double>(steps);
   state.counters["momentum_iterations"] = momentum / static_cast<double>(steps);
   state.counters["us_per_point_step"] = 1e6 * seconds / (points * static_cast<double>(steps));
-  // Each stage's share, from its wall-clock timer (the timed steps only), in the same unit.
+  // Each stage's share, from its wall-clock timer (the timed steps only), in the same unit;
+  // wall clock, so on a shared machine they need not add up to the processor-time total.
   for (const auto& [name, record] : solver.timers().records()) {
     const auto before = untimed.find(name);
     const double spent = record.seconds - (before == untimed.end() ? 0.0 : before->second.seconds);

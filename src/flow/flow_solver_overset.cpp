@@ -112,8 +112,8 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   if (computed_motion_) {
     Placement now{t, {}};
     for (const GridMotion& m : motions_) now.poses.push_back(m.pose(t));
-    // a restart (or a set_initial) begins the history again
-    if (!placements_.empty() && !(placements_.back().time < t)) placements_.clear();
+    // set_initial and a restart (fill off) begin the history again
+    if (!fill || (!placements_.empty() && !(placements_.back().time < t))) placements_.clear();
     placements_.push_back(std::move(now));
     if (placements_.size() > 3) placements_.erase(placements_.begin());
   }
@@ -122,12 +122,15 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     // Prescribed positions are a function of time alone, so a connectivity assembled for this
     // very time is the one a direct call would give. One assembled for forecast poses is
     // given the weights of the true ones, if they are near enough (overset::reweight).
-    auto timed = timers_.scope("overset assembly: of it, waiting for the lagged one");
+    std::optional<Timers::Scope> waiting;
+    waiting.emplace(timers_, "overset assembly: of it, waiting for the lagged one");
     overset::Connectivity c = lagged_->wait();
+    waiting.reset();
     if (lagged_time_ == t && !lagged_forecast_) {
       connectivity_ = std::move(c);
       foreseen = true;
     } else if (lagged_time_ == t) {
+      auto timed = timers_.scope("overset assembly: of it, reweighting the forecast");
       const overset::Reweighting w = overset::reweight(c, overset_views(ahead_, settings_.overset),
                                                        overset_views(placed_, settings_.overset));
       if (w.accepted) {

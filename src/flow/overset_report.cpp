@@ -157,8 +157,9 @@ void FringeHistory::report(Summary& summary, const FlowSolver& solver) const {
                 "connectivities assembled in the step (start, restart, unforeseen dt, a "
                 "refused forecast)");
     summary.set("overset_lagged_refused", static_cast<double>(solver.lagged_refused()), "-",
-                "lagged assemblies for a forecast pose (a body moved by the flow) refused as "
-                "too far from the pose the step had, or with a receptor outside its donor cell");
+                "lagged assemblies for a forecast pose (a body moved by the flow) refused: too "
+                "far from the pose the step had, a receptor out of its donor block or in a "
+                "donor cell it may not take");
   }
   summary.set("fringe_imbalance_max", max_, "-",
               "largest net mass flux through the inner fringes over their through-flow, as the "

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
+#include <memory>
 #include <string>
 
 #include "core/error.hpp"
+#include "overset/assembler.hpp"
 #include "overset/cell_locator.hpp"
 #include "overset/trilinear.hpp"
 
@@ -44,6 +45,10 @@ Reweighting reweight(Connectivity& con, const std::vector<BlockView>& forecast,
     for (std::size_t p = 0; p < current[b].size(); ++p)
       out.shift = std::max(out.shift, (current[b].point(p) - forecast[b].point(p)).norm());
   }
+  if (con.receptors.empty()) {
+    out.reason = "the connectivity has no receptors to measure the shift against";
+    return out;
+  }
   out.smallest_edge = std::numeric_limits<double>::infinity();
   for (const Receptor& r : con.receptors) {
     const BlockView& donor = current[static_cast<std::size_t>(r.donor_block)];
@@ -57,7 +62,15 @@ Reweighting reweight(Connectivity& con, const std::vector<BlockView>& forecast,
                  " of the smallest donor cell's edge (" + std::to_string(out.smallest_edge) + ")";
     return out;
   }
-  std::vector<std::optional<std::array<bool, 3>>> seam(current.size());
+  // per donor block, made when first needed: its padded bounds and seams (as the donor
+  // search has them), and a locator for a receptor the walk from its old cell does not reach
+  struct Donor {
+    bool ready = false;
+    Eigen::AlignedBox3d bounds;
+    std::array<bool, 3> seam{false, false, false};
+    std::unique_ptr<CellLocator> locator;
+  };
+  std::vector<Donor> donors(current.size());
   std::vector<Receptor> next = con.receptors;
   for (Receptor& r : next) {
     const BlockView& donor = current[static_cast<std::size_t>(r.donor_block)];
@@ -66,20 +79,28 @@ Reweighting reweight(Connectivity& con, const std::vector<BlockView>& forecast,
     const Eigen::Vector3d p = own.point(r.point);
     r.x = p;
     // one rigid body: the relative positions, and so the weights, are those it was built with
+    // (the group's connectivity, cached by the assembler from the positions as built)
     if (own.group == donor.group) continue;
-    auto& s = seam[static_cast<std::size_t>(r.donor_block)];
-    if (!s) {
-      Eigen::AlignedBox3d bounds;
-      for (std::size_t q = 0; q < donor.size(); ++q) bounds.extend(donor.point(q));
-      // as the donor search pads its blocks' boxes
-      const double pad = 1e-10 * bounds.diagonal().norm();
-      bounds.min().array() -= pad;
-      bounds.max().array() += pad;
-      s = seams(donor, bounds);
+    Donor& d = donors[static_cast<std::size_t>(r.donor_block)];
+    if (!d.ready) {
+      for (std::size_t q = 0; q < donor.size(); ++q) d.bounds.extend(donor.point(q));
+      const double pad = 1e-10 * d.bounds.diagonal().norm();
+      d.bounds.min().array() -= pad;
+      d.bounds.max().array() += pad;
+      d.seam = seams(donor, d.bounds);
+      d.ready = true;
     }
-    // the walk of the donor search, from the old cell: the same cell and weights for the point
+    // The donor search's own steps: the walk from the old cell, then (across an O-grid's seam,
+    // where the walk does not wrap) the search from the nearest seed cells.
     CellHit hit;
-    if (!walk_to_cell(donor, *s, p, static_cast<std::int64_t>(cell), hit)) {
+    bool found = d.bounds.contains(p) &&
+                 walk_to_cell(donor, d.seam, p, static_cast<std::int64_t>(cell), hit);
+    if (!found && d.bounds.contains(p)) {
+      if (!d.locator)
+        d.locator = std::make_unique<CellLocator>(donor, AssemblyOptions{}.search_stride);
+      found = d.locator->find(p, -1, hit);
+    }
+    if (!found) {
       out.reason = "receptor " + std::to_string(r.point) + " of block '" + own.name +
                    "' left the donor block '" + donor.name + "'";
       return out;
@@ -89,8 +110,15 @@ Reweighting reweight(Connectivity& con, const std::vector<BlockView>& forecast,
       // active for a clean receptor, none a hole otherwise).
       const auto& iblank = con.iblank[static_cast<std::size_t>(r.donor_block)];
       const auto nodes = donor.cell_nodes(static_cast<std::size_t>(hit.cell));
+      if (!r.clean) {
+        // its old stencil held fringe points, which made the classification promote points
+        // around it: whether the new one would be chosen is the classification's to say
+        out.reason = "receptor " + std::to_string(r.point) + " of block '" + own.name +
+                     "', whose stencil holds fringe points, moved into another donor cell";
+        return out;
+      }
       for (const std::size_t q : nodes) {
-        if (iblank[q] == 0 || (r.clean && iblank[q] != 1)) {
+        if (iblank[q] != 1) {
           out.reason = "receptor " + std::to_string(r.point) + " of block '" + own.name +
                        "' moved into a donor cell with " +
                        (iblank[q] == 0 ? "a hole" : "a fringe point") + " of block '" + donor.name +

@@ -1,19 +1,22 @@
 // The lagged assembly of a body moved by the flow: its connectivity is assembled in its own
 // thread for a forecast of the next step's pose, and reweight() then brings it to the pose the
-// step actually has. Each receptor's donor cell is found again by the donor search's own stencil
-// walk (CellLocator), started from its old cell at the blocks' current positions, and its
-// parametric coordinates and weights by the same Newton inversion, so that where the
-// classification is unchanged the result is the direct assembly's, bit for bit. A receptor that
-// crossed into a neighbouring cell keeps it only if that cell's points stand as its old cell's
-// had to (all active for a clean stencil, none a hole otherwise). Receptors whose donor is in
+// step actually has. Each receptor's donor cell is found again by the donor search's own steps
+// at the blocks' current positions (the stencil walk from its old cell, then, where the walk
+// fails, as across an O-grid's seam, the search from the nearest seed cells: CellLocator), and
+// its parametric coordinates and weights by the same Newton inversion. So where the
+// classification is the one the direct assembly would make, the result is the direct
+// assembly's, bit for bit. A receptor that crossed into a neighbouring cell keeps it only if
+// its stencil was clean and every point of the new cell is active. Receptors whose donor is in
 // their own group (one rigid body) keep their weights: the group's internal connectivity does
-// not change as it moves.
+// not change as it moves (the assembler caches it from the positions as built).
 //
-// The forecast is refused, and the caller assembles directly, when the blocks moved farther
-// from it than `max_shift_fraction` of the smallest edge of any donor cell (iblank, the hole cut
-// and the fringe layers were decided at the forecast: that fraction of a cell bounds how far
-// they are off), when a receptor left its donor block, or when it crossed into a cell its
-// stencil cannot use.
+// The classification itself (iblank, the hole cut, the fringe layers, each receptor's donor
+// block) stays the forecast's. The forecast is refused, and the caller assembles directly, when
+// the blocks moved farther from it than `max_shift_fraction` of the smallest edge of any donor
+// cell, when a receptor left its donor block, or when it crossed into a cell it may not take.
+// The shift bound keeps the forecast's classification within that fraction of a cell of the
+// true one; it does not make it the direct assembly's (a point within the shift of a wall, or a
+// donor choice between grids of equal priority decided by cell volumes, may fall the other way).
 #pragma once
 
 #include <string>

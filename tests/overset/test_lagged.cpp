@@ -82,6 +82,39 @@ TEST(Reweight, AForecastNearThePoseGivesTheDirectAssemblyBitForBit) {
   EXPECT_EQ(moved, lagged.receptors.size());  // every weight changed with the pose
 }
 
+TEST(Reweight, AReceptorAcrossTheOGridsSeamFindsItsCellThereBitForBit) {
+  // Background receptors on the x axis (y = 0) lie on the O-grid's seam (theta = 0) as built.
+  // Forecast turned by +2e-4 rad and the pose by -2e-4 rad, they cross the seam, where the
+  // stencil walk does not wrap: the seeded search finds their cells on the other side, as the
+  // direct assembly's does, to the last bit.
+  TwoLevel forecast(2), now(2);
+  move_body(forecast, 0.0, 0.0, 2e-4);
+  move_body(now, 0.0, 0.0, -2e-4);
+  Connectivity lagged = Assembler().assemble(forecast.views());
+  const Connectivity at_forecast = lagged;
+  const Connectivity direct = Assembler().assemble(now.views());
+  const Reweighting w = reweight(lagged, forecast.views(), now.views());
+  ASSERT_TRUE(w.accepted) << w.reason;
+  EXPECT_GT(w.changed_cells, 0u);
+  EXPECT_EQ(lagged.iblank, direct.iblank);
+  ASSERT_EQ(lagged.receptors.size(), direct.receptors.size());
+  std::size_t differ = 0, across = 0;
+  for (std::size_t n = 0; n < lagged.receptors.size(); ++n) {
+    const Receptor &a = lagged.receptors[n], &b = direct.receptors[n];
+    differ += a.donor_block != b.donor_block || a.donor_cell != b.donor_cell ||
+                      a.weights != b.weights || a.uvw != b.uvw
+                  ? 1
+                  : 0;
+    // a background receptor whose donor cell went from the O-grid's first in i (theta runs
+    // clockwise from the x axis) to its last
+    across += a.block == 0 && at_forecast.receptors[n].donor_cell[0] == 0 && a.donor_cell[0] == 95
+                  ? 1
+                  : 0;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(across, 0u);
+}
+
 TEST(Reweight, RefusesAForecastFarFromThePose) {
   // A third of a cell off: the hole cut and the fringe layers decided at the forecast may be
   // a layer off, so the caller must assemble directly; the connectivity is left as it was.
@@ -93,8 +126,14 @@ TEST(Reweight, RefusesAForecastFarFromThePose) {
   EXPECT_FALSE(w.accepted);
   EXPECT_NE(w.reason.find("from the forecast"), std::string::npos) << w.reason;
   EXPECT_NEAR(w.shift, 0.03, 1e-12);
-  EXPECT_EQ(lagged.receptors.size(), before.receptors.size());
-  EXPECT_EQ(lagged.receptors.front().weights, before.receptors.front().weights);
+  EXPECT_EQ(lagged.iblank, before.iblank);
+  ASSERT_EQ(lagged.receptors.size(), before.receptors.size());
+  std::size_t changed = 0;
+  for (std::size_t n = 0; n < lagged.receptors.size(); ++n) {
+    const Receptor &a = lagged.receptors[n], &b = before.receptors[n];
+    changed += a.weights != b.weights || a.x != b.x || a.donor_cell != b.donor_cell ? 1 : 0;
+  }
+  EXPECT_EQ(changed, 0u);
   // Allowed any shift, one of 1.5 background cells takes receptors next to the hole into cells
   // with fringe points (their stencils were clean).
   TwoLevel far(2);
