@@ -296,11 +296,10 @@ class FlowSolver {
   /// With a `next` time and lagged assembly on, the assembly for time `next` starts in its own
   /// thread before this returns.
   void reassemble(double t, bool fill, std::optional<double> next = std::nullopt);
-  /// The blocks that move, as built, placed in `to` where the motion has them at time t.
-  void place_moving_blocks(double t, grid::Grid& to) const;
-  /// The same where the motions are foreseen at time t: a prescribed motion's own positions,
-  /// a computed one's forecast pose (forecast_poses).
-  void place_foreseen_blocks(double t, const std::vector<RigidPose>& poses, grid::Grid& to) const;
+  /// The blocks that move, as built, placed in `to` where the motion has them at time t; with a
+  /// `forecast` (forecast_poses), a computed motion where its forecast pose has it.
+  void place_moving_blocks(double t, grid::Grid& to,
+                           const std::vector<RigidPose>* forecast = nullptr) const;
   /// Every motion's pose at a later time t, extrapolated quadratically in time from the last
   /// three placements (the rotation in the chart of the newest one); none before there are
   /// three.

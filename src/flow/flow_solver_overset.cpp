@@ -65,8 +65,8 @@ std::optional<std::vector<RigidPose>> FlowSolver::forecast_poses(double t) const
   return out;
 }
 
-void FlowSolver::place_foreseen_blocks(double t, const std::vector<RigidPose>& poses,
-                                       grid::Grid& to) const {
+void FlowSolver::place_moving_blocks(double t, grid::Grid& to,
+                                     const std::vector<RigidPose>* forecast) const {
   for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
     if (uncut_motion_[gb] < 0) continue;
     const auto k = static_cast<std::size_t>(uncut_motion_[gb]);
@@ -75,24 +75,10 @@ void FlowSolver::place_foreseen_blocks(double t, const std::vector<RigidPose>& p
     grid::Block& b = to.blocks[gb];
     for (std::size_t p = 0; p < from.size(); ++p) {
       const Eigen::Vector3d x0(from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]);
-      // a prescribed motion as place_moving_blocks has it (the same bits)
       const Eigen::Vector3d x =
-          m.prescribed() ? m.position(x0, t)
-                         : Eigen::Vector3d(poses[k].origin + poses[k].rotation * (x0 - m.centre));
-      for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
-    }
-  }
-}
-
-void FlowSolver::place_moving_blocks(double t, grid::Grid& to) const {
-  for (std::size_t gb = 0; gb < built_.blocks.size(); ++gb) {
-    if (uncut_motion_[gb] < 0) continue;
-    const GridMotion& m = motions_[static_cast<std::size_t>(uncut_motion_[gb])];
-    const grid::Block& from = built_.blocks[gb];
-    grid::Block& b = to.blocks[gb];
-    for (std::size_t p = 0; p < from.size(); ++p) {
-      const Eigen::Vector3d x =
-          m.position({from.coord(0)[p], from.coord(1)[p], from.coord(2)[p]}, t);
+          forecast && !m.prescribed()
+              ? Eigen::Vector3d((*forecast)[k].origin + (*forecast)[k].rotation * (x0 - m.centre))
+              : m.position(x0, t);
       for (int c = 0; c < 3; ++c) b.coord(c)[p] = x[c];
     }
   }
@@ -158,11 +144,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     if (computed_motion_) poses = forecast_poses(*next_time);
     if (!computed_motion_ || poses) {
       if (ahead_.blocks.empty()) ahead_ = built_;
-      if (poses) {
-        place_foreseen_blocks(*next_time, *poses, ahead_);
-      } else {
-        place_moving_blocks(*next_time, ahead_);
-      }
+      place_moving_blocks(*next_time, ahead_, poses ? &*poses : nullptr);
       lagged_time_ = *next_time;
       lagged_forecast_ = poses.has_value();
       lagged_->start(overset_views(ahead_, settings_.overset));  // copies the coordinates

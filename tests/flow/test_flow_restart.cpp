@@ -72,6 +72,25 @@ std::vector<long> steps_in(const fs::path& csv) {
   return steps;
 }
 
+/// A file's whole text.
+std::string file_text(const fs::path& f) {
+  std::ifstream in(f);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Every array of `want` is in `got`, equal bit for bit.
+void expect_same_arrays(const io::Checkpoint& got, const io::Checkpoint& want) {
+  for (const auto& [name, array] : want.arrays()) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(got.contains(name));
+    if (array.is_real()) {
+      EXPECT_EQ(got.reals(name, array.shape), want.reals(name, array.shape));
+    } else {
+      EXPECT_EQ(got.integers(name, array.shape), want.integers(name, array.shape));
+    }
+  }
+}
+
 /// Runs `file` whole, then three times killed at a random moment after its first checkpoint and
 /// resumed; every resumed run must end with the whole run's checkpoint, bit for bit.
 void expect_resume_reproduces(const std::string& file, const std::string& tag,
@@ -106,26 +125,14 @@ void expect_resume_reproduces(const std::string& file, const std::string& tag,
     ASSERT_TRUE(resumed);
     EXPECT_EQ(resumed->step(), 120);
     EXPECT_EQ(resumed->time(), reference->time());
-    for (const auto& [name, array] : reference->arrays()) {
-      SCOPED_TRACE(name);
-      ASSERT_TRUE(resumed->contains(name));
-      if (array.is_real()) {
-        EXPECT_EQ(resumed->reals(name, array.shape), reference->reals(name, array.shape));
-      } else {
-        EXPECT_EQ(resumed->integers(name, array.shape), reference->integers(name, array.shape));
-      }
-    }
+    expect_same_arrays(*resumed, *reference);
     // every step once, in order, in the residual history
     const auto steps = steps_in(broken / "residuals.csv");
     ASSERT_EQ(steps.size(), 120u);
     for (std::size_t k = 0; k < steps.size(); ++k) EXPECT_EQ(steps[k], static_cast<long>(k + 1));
     EXPECT_EQ(steps_in(broken / "forces.csv"), steps_in(whole / "forces.csv"));
     if (fs::exists(whole / "bodies.csv")) {  // a body's motion, every row as written
-      const auto text = [](const fs::path& f) {
-        std::ifstream in(f);
-        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      };
-      EXPECT_EQ(text(broken / "bodies.csv"), text(whole / "bodies.csv"));
+      EXPECT_EQ(file_text(broken / "bodies.csv"), file_text(whole / "bodies.csv"));
     }
   }
   EXPECT_GE(killed_mid_run, 1) << "no kill landed before the run ended: nothing was tested";
@@ -161,8 +168,7 @@ TEST(FlowRestart, SigkilledRunOfABodyMovedByTheFlowResumesBitForBit) {
 
 /// A value from summary.json ("key": {"value": v, ...}); NaN when absent.
 double summary_value(const fs::path& file, const std::string& key) {
-  std::ifstream in(file);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = file_text(file);
   const std::string head = "\"" + key + "\": {\"value\": ";
   const auto at = text.find(head);
   if (at == std::string::npos) return std::nan("");
@@ -190,20 +196,8 @@ TEST(FlowRestart, LaggedAssemblyOfABodyMovedByTheFlowGivesTheDirectResultBitForB
   ASSERT_TRUE(a && b);
   ASSERT_EQ(a->step(), 120);
   EXPECT_EQ(a->time(), b->time());
-  for (const auto& [name, array] : b->arrays()) {
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(a->contains(name));
-    if (array.is_real()) {
-      EXPECT_EQ(a->reals(name, array.shape), b->reals(name, array.shape));
-    } else {
-      EXPECT_EQ(a->integers(name, array.shape), b->integers(name, array.shape));
-    }
-  }
-  const auto text = [](const fs::path& f) {
-    std::ifstream in(f);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(text(lagged / "bodies.csv"), text(direct / "bodies.csv"));
+  expect_same_arrays(*a, *b);
+  EXPECT_EQ(file_text(lagged / "bodies.csv"), file_text(direct / "bodies.csv"));
   // 121 assemblies: set_initial, then a step each. Lagged from step 3 (three placements make a
   // forecast) up to step 118 (the last two steps end the run, not foreseen). The impulsive
   // release makes the first steps' motion rough: 3 forecasts are refused there (measured
