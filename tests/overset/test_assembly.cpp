@@ -147,6 +147,42 @@ TEST(Assembly, EqualPrioritiesLetTheFinerGridWin) {
   EXPECT_EQ(coarse_active_in_overlap, 0u);
 }
 
+TEST(Assembly, WallBoundedGridKeepsItsWallLayersAgainstAFinerEqualGrid) {
+  // A coarse O-grid (radial spacing 0.1, cells of about 0.1 x 0.1 at the wall) inside a box
+  // of cells 0.025 x 0.025, both priority 1: the box is 16 times finer, so it takes every
+  // O-grid point it covers except the first wall_layers index layers next to the wall. Those
+  // stay active; the next two (the fringe depth) are receptors and the rest holes. Without
+  // the wall layers the finer box would leave the O-grid only the points the donor-quality
+  // passes force active (j = 0 and 1 here: the box's own receptors next to the wall need them).
+  const grid::Block cyl = ogrid_block("cyl", 0.0, 0.0, 0.5, 1.5, 33, 11, 0.0, 0.2, 2);
+  const grid::Block fine = box_block("fine", -1.6, 1.6, 129, -1.6, 1.6, 129, 0.0, 0.2, 2);
+  const std::vector<BlockView> views{view_of(fine, 0, 1), view_of(cyl, 1, 1)};
+  for (int layers : {2, 4}) {
+    AssemblyOptions options;
+    options.wall_layers = layers;
+    const Connectivity con = Assembler(options).assemble(views);
+    EXPECT_EQ(con.stats.orphans, 0u) << con.summary();
+    expect_consistent(views, con, 2);
+    std::size_t wrong = 0;
+    for (int j = 0; j < views[1].dims[1]; ++j) {
+      const int expected = j < layers ? 1 : (j < layers + 2 ? -1 : 0);
+      for (int i = 0; i < views[1].dims[0]; ++i) {
+        for (int k = 0; k < views[1].dims[2]; ++k) {
+          wrong += con.iblank[1][views[1].index(i, j, k)] != expected;
+        }
+      }
+    }
+    EXPECT_EQ(wrong, 0u) << "wall_layers " << layers;
+    // The finer box is never taken over: every box point off its hole's forced layers
+    // (within two of its cells, 0.025 each, of the wall) stays active.
+    std::size_t box_not_active = 0;
+    for (std::size_t p = 0; p < views[0].size(); ++p) {
+      box_not_active += con.iblank[0][p] != 1 && views[0].point(p).head<2>().norm() > 0.6;
+    }
+    EXPECT_EQ(box_not_active, 0u);
+  }
+}
+
 TEST(Assembly, InterpolationConvergesAtSecondOrder) {
   auto f = [](const Eigen::Vector3d& x) { return std::sin(2.0 * x.x()) * std::cos(1.5 * x.y()); };
   std::vector<double> err;
