@@ -565,9 +565,17 @@ class FlowJob : public Job {
     }
     // round-off crossings of a steady side force (an airfoil at 0 degrees) are no shedding
     const double scale = std::max(std::abs(s->mean_drag), std::abs(cl.back()));
-    if (s->lift_amplitude < 1e-4 * scale)
+    if (s->lift_amplitude < 1e-4 * scale) {
       return log().info("forces: steady side force (amplitude {:.1e} of {:.3g})", s->lift_amplitude,
                         scale);
+    }
+    // noise about a steady side force crosses its mean at irregular intervals; shedding repeats
+    if (!s->regular()) {
+      return log().info(
+          "forces: the side force crosses its mean at irregular intervals ({} cycles of {:.3g} "
+          "to {:.3g} s, amplitude {:.1e}): no periodic shedding, no Strouhal number",
+          s->cycles, s->shortest_period, s->longest_period, s->lift_amplitude);
+    }
     ctx.summary.set("strouhal", s->strouhal, "-", "f L / V from the side-force period");
     ctx.summary.set("shedding_period", s->period, "s", "period of the side force");
     ctx.summary.set("mean_drag_coefficient", s->mean_drag, "-", "mean Cx over whole cycles");

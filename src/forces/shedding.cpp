@@ -32,6 +32,12 @@ std::optional<Shedding> analyse_shedding(const std::vector<double>& t,
   s.cycles = static_cast<int>(up.size() - 1);
   s.period = (up.back() - up.front()) / s.cycles;
   s.strouhal = length / (velocity * s.period);
+  s.shortest_period = up[1] - up[0];
+  s.longest_period = s.shortest_period;
+  for (std::size_t n = 2; n < up.size(); ++n) {
+    s.shortest_period = std::min(s.shortest_period, up[n] - up[n - 1]);
+    s.longest_period = std::max(s.longest_period, up[n] - up[n - 1]);
+  }
   // Time-weighted mean (trapezoids: the samples of variable steps are unevenly spaced).
   double lo = lift[at.front()], hi = lift[at.front()], span = 0.0;
   for (std::size_t n = at.front(); n < at.back(); ++n) {

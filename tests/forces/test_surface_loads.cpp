@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -192,4 +193,37 @@ TEST(Shedding, RecoversPeriodMeanDragAndLiftAmplitudeOfASyntheticSignal) {
   ASSERT_TRUE(u.has_value());
   EXPECT_NEAR(u->mean_drag, 1.34, 2e-3);
   EXPECT_NEAR(u->strouhal, f, 1e-3 * f);
+  EXPECT_TRUE(s->regular());
+  EXPECT_NEAR(s->shortest_period, 1.0 / f, 1e-3 / f);
+  EXPECT_NEAR(s->longest_period, 1.0 / f, 1e-3 / f);
+}
+
+TEST(Shedding, NoiseAboutASteadySideForceIsNotRegular) {
+  // A steady side force with step-to-step jitter (a linear congruential sequence, 1e-3), as a
+  // conservative overset run before shedding gives: it crosses its mean every few samples at
+  // irregular intervals, which the period alone would read as St of order 5.
+  std::vector<double> t, cd, cl;
+  std::uint32_t state = 12345u;
+  for (int n = 0; n < 200; ++n) {
+    state = 1664525u * state + 1013904223u;
+    t.push_back(0.05 * n);
+    cd.push_back(1.28);
+    cl.push_back(1e-3 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5));
+  }
+  const auto s = carena::forces::analyse_shedding(t, cd, cl, 1.0, 1.0);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_GT(s->strouhal, 1.0);
+  EXPECT_FALSE(s->regular());
+  // Shedding whose period drifts by 20 % over the window (a wake settling) stays regular.
+  std::vector<double> drift;
+  double phase = 0.0;
+  for (int n = 0; n < 2000; ++n) {
+    drift.push_back(0.3 * std::sin(phase));
+    phase += 2.0 * kPi * 0.05 * 0.164 * (1.0 + 0.2 * n / 2000.0);
+  }
+  std::vector<double> td(drift.size()), cdd(drift.size(), 1.3);
+  for (std::size_t n = 0; n < td.size(); ++n) td[n] = 0.05 * static_cast<double>(n);
+  const auto d = carena::forces::analyse_shedding(td, cdd, drift, 1.0, 1.0);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_TRUE(d->regular());
 }
