@@ -193,7 +193,8 @@ const bool declared = [] {
                 "mass-conserving inner fringes: their faces carry the "
                 "interpolated flux with one correction per enclosed region (body) that makes "
                 "the net flux zero (closed to the pressure correction); "
-                "about twice the outer iterations: docs/overset.md"))
+                "about twice the outer iterations, and an outer_tolerance of 1e-5 to keep "
+                "the forces from jittering: docs/overset.md"))
             .add(KeySpec::boolean("lagged", true,
                                   "bodies moving relative to each other: assemble the next "
                                   "step's connectivity in its own thread during this step, "

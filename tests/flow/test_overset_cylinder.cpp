@@ -244,5 +244,48 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   testing::write_validation_section("overset_cylinder_towed", buf);
 }
 
+// The conservative correction of the fringe fluxes (flow.overset.conservative) on the fixed
+// cylinder's impulsive start of the towed comparison (overset_cylinder_start*.toml), against the
+// same run without it. Required (issue 7): the net mass flux through the inner fringes below
+// 1e-6 of their through-flow at every step. Measured (24 Dec, short form): 8.1e-20 with it;
+// 1.2e-3 without it (5.3e-4 before the correction in the corrected run); mean Cx 1.27820 against
+// 1.27767 (+0.042 %), at 3.98 outer iterations a step against 2.54. Bands: the uncorrected
+// imbalance above 1e-4 (there is something to correct, and the report sees it); mean Cx within
+// 0.25 % of the uncorrected run's (the correction moves the fringe fluxes by at most the
+// uncorrected imbalance, 1.2e-3 of the through-flow: twice that). At this outer_tolerance (1e-3)
+// the corrected run's side force jitters from step to step (rms change 4.4e-4, uncorrected
+// 3.2e-7; 2.9e-6 at 1e-5): an iteration error of the correction, documented in docs/overset.md,
+// not asserted here.
+TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
+  const std::string suffix = testing::full_validation() ? "" : "_short";
+  const fs::path file = test_case("overset_cylinder_start" + suffix + ".toml");
+  const Result plain = run(file, "plain" + suffix, {});
+  const Result corrected = run(file, "conservative" + suffix, {"flow.overset.conservative=true"});
+  const auto value = [](const Result& r, const std::string& key) {
+    std::ifstream in(r.output / "summary.json");
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return testing::summary_value(json, key);
+  };
+  const double uncorrected = value(corrected, "fringe_imbalance_uncorrected_max");
+  const double drag = value(corrected, "mean_Cx"), plain_drag = value(plain, "mean_Cx");
+  EXPECT_EQ(corrected.orphans, 0.0);
+  EXPECT_LT(corrected.imbalance, 1e-6);
+  EXPECT_GT(uncorrected, 1e-4);
+  EXPECT_GT(plain.imbalance, 1e-4);
+  EXPECT_NEAR(drag, plain_drag, 0.0025 * plain_drag);
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "### Conservative fringe correction, overset cylinder (issue 7)\n\n"
+                "%s form: the fixed cylinder's impulsive start on the towed case's background, "
+                "with and without `flow.overset.conservative`. Required: the net mass flux "
+                "through the inner fringes below 1e-6 of their through-flow.\n\n"
+                "| run | fringe imbalance, max over the steps | before the correction | mean Cx |\n"
+                "|---|---|---|---|\n| conservative | %.2e | %.2e | %.5f (%+.3f %%) |\n"
+                "| plain | %.2e | - | %.5f |\n",
+                suffix.empty() ? "Full" : "Short", corrected.imbalance, uncorrected, drag,
+                100.0 * (drag / plain_drag - 1.0), plain.imbalance, plain_drag);
+  testing::write_validation_section("overset_cylinder_conservative", buf);
+}
+
 }  // namespace
 }  // namespace carena
