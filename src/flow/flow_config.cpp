@@ -193,8 +193,12 @@ const bool declared = [] {
                 "mass-conserving inner fringes: their faces carry the "
                 "interpolated flux with one correction per enclosed region (body) that makes "
                 "the net flux zero (closed to the pressure correction); "
-                "about twice the outer iterations, and an outer_tolerance of 1e-5 to keep "
-                "the forces from jittering: docs/overset.md"))
+                "more outer iterations than the implicit coupling: docs/overset.md"))
+            .add(KeySpec::real("fringe_relaxation", 0.5, "-",
+                               "conservative coupling: the fraction of their change the closed "
+                               "fringe faces' fluxes take from one outer iteration to the next "
+                               "(1: none); the converged fields do not depend on it")
+                     .range(0.05, 1.0))
             .add(KeySpec::boolean("lagged", true,
                                   "bodies moving relative to each other: assemble the next "
                                   "step's connectivity in its own thread during this step, "
@@ -314,6 +318,7 @@ FlowCaseSpec read_flow_config(Case& config) {
     spec.settings.overset.assembly.fringe_depth = o.integer32("fringe_depth");
     spec.settings.overset.assembly.wall_layers = o.integer32("wall_layers");
     spec.settings.overset.conservative = o.boolean("conservative");
+    spec.settings.overset.fringe_relaxation = o.real("fringe_relaxation");
     spec.settings.overset.lagged = o.boolean("lagged");
     spec.write_connectivity = o.boolean("write_connectivity");
   }

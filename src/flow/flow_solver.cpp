@@ -357,7 +357,14 @@ void FlowSolver::solve_pressure() {
   // absorb (docs/numerics.md).
   const double a = rc_dt_ / 1.5;
   inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
-  auto div = projection_->divergence(u_, p_, a);
+  // The conservative coupling's closed faces: relaxed over the step's outer iterations.
+  FringeRelaxation* relax = nullptr;
+  if (settings_.overset.conservative) {
+    if (report_.outer == 0) fringe_relax_.clear();
+    fringe_relax_.factor = settings_.overset.fringe_relaxation;
+    relax = &fringe_relax_;
+  }
+  auto div = projection_->divergence(u_, p_, a, nullptr, relax);
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
   report_.continuity_residual = geo_.layout().max(mx);

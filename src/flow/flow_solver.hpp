@@ -366,6 +366,7 @@ class FlowSolver {
   FlowSettings settings_;
   MomentumAssembler momentum_;
   std::unique_ptr<Projection> projection_;
+  FringeRelaxation fringe_relax_;  ///< the closed faces' last fluxes (conservative overset)
   std::array<std::unique_ptr<LinearSolver>, 3> momentum_solvers_;
   std::array<std::vector<double>, 3> u_, u_old_, u_old2_, source_, total_source_, contra_;
   std::vector<double> p_old_;  ///< pressure at the last time level but one (extrapolation)

@@ -304,7 +304,7 @@ double Projection::extrapolated_gradient(const std::vector<double>& p, std::size
 
 std::vector<double> Projection::divergence(const std::array<std::vector<double>, 3>& u,
                                            const std::vector<double>& p, double a,
-                                           FringeBalance* balance) const {
+                                           FringeBalance* balance, FringeRelaxation* relax) const {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   // Nodal fluxes U^d = b^d . u everywhere, central differences of p and the nodal gradients
@@ -336,6 +336,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     double area;
   };
   std::vector<FringeFace> fringe_faces;
+  std::size_t closed = 0;  // closed faces so far, in loop order (relax)
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const auto ijk = lay.ijk(q);
@@ -360,6 +361,20 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
               const auto& uc = u[static_cast<std::size_t>(c)];
               const double uf = m2 >= 0 ? 1.5 * uc[m] - 0.5 * uc[uz(m2)] : uc[m];
               flux += 0.5 * (geo_.b(d, c)[q] + geo_.b(d, c)[m]) * uf;
+            }
+            if (relax != nullptr) {
+              const std::size_t face = 6 * q + 2 * uz(d) + (s > 0 ? 1 : 0);
+              auto& [factor, faces, previous] = *relax;
+              if (closed < faces.size() && faces[closed] == face) {
+                flux = previous[closed] + factor * (flux - previous[closed]);
+                previous[closed] = flux;
+              } else {
+                faces.resize(closed);  // another face here: the rest held is not this one's
+                previous.resize(closed);
+                faces.push_back(face);
+                previous.push_back(flux);
+              }
+              ++closed;
             }
             break;
           }
@@ -405,6 +420,10 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
         }
       }
     }
+  }
+  if (relax != nullptr) {  // faces held past the last one met are no longer closed
+    relax->faces.resize(closed);
+    relax->previous.resize(closed);
   }
   if (lay.ranks() > 1) {
     std::vector<double> all(net);

@@ -38,6 +38,19 @@ struct FringeBalance {
   double relative_uncorrected() const { return through > 0.0 ? uncorrected / through : 0.0; }
 };
 
+/// Under-relaxation of the conservative coupling's closed-face fluxes over a step's outer
+/// iterations (OversetSettings::fringe_relaxation): the caller keeps it, clears `previous` at the
+/// step's first iteration and hands it to the divergence of each iteration's correction.
+struct FringeRelaxation {
+  double factor = 1.0;
+  std::vector<std::size_t> faces;  ///< the closed faces (6 point + 2 direction + side), loop order
+  std::vector<double> previous;    ///< their fluxes in the last iteration
+  void clear() {
+    faces.clear();
+    previous.clear();
+  }
+};
+
 class Projection {
  public:
   /// `conservative`: the overset inner fringe faces carry fixed, mass-balanced fluxes
@@ -47,10 +60,13 @@ class Projection {
 
   /// Continuity residual sum_d (U_face+ - U_face-) at every interior point (0 elsewhere), with the
   /// momentum-interpolated face fluxes of (u, p) and factor a; the overset fringes' mass balance
-  /// into `balance` when given.
+  /// into `balance` when given. `relax`: the conservative coupling's closed faces take
+  /// previous + factor (flux - previous) where it holds their last fluxes, and it keeps the new
+  /// ones (from the first face that is not the one held at its place on, unrelaxed).
   std::vector<double> divergence(const std::array<std::vector<double>, 3>& u,
                                  const std::vector<double>& p, double a,
-                                 FringeBalance* balance = nullptr) const;
+                                 FringeBalance* balance = nullptr,
+                                 FringeRelaxation* relax = nullptr) const;
   /// Where no boundary fixes the pressure and some extrapolated points have a zero-gradient
   /// pressure (an outflow in the sense of Ferziger & Peric 2002, 8.10), the continuity equations
   /// are only compatible when the boundary fluxes balance: adds one normal velocity delta to

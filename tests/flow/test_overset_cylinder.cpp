@@ -104,9 +104,10 @@ void report(const std::string& intro, const Result& single, const Result& two,
   md += row("O-grid in wake box in background", three, single);
   md += "\n![force coefficients, two levels](overset_cylinder_forces.png)\n";
   const fs::path dir = testing::write_validation_section("overset_cylinder", md);
-  if (!dir.empty())
+  if (!dir.empty()) {
     fs::copy_file(two.output / "forces.png", dir / "overset_cylinder_forces.png",
                   fs::copy_options::overwrite_existing);
+  }
 }
 
 TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
@@ -167,19 +168,13 @@ struct StartUp {
   fs::path output;
 };
 
-StartUp start_up(const fs::path& case_file, const std::string& tag) {
-  const Result r = run(case_file, tag, {});
-  std::ifstream in(r.output / "summary.json");
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  StartUp s;
-  s.drag = testing::summary_value(json, "mean_Cx");
-  s.uncovered = testing::summary_value(json, "overset_uncovered_points");
-  s.output = r.output;
-  // forces.csv: step, t, 12 force and moment columns, Cx, Cy, Cz
-  std::ifstream f(r.output / "forces.csv");
+/// (t, coefficient) from a run's forces.csv: step, t, 12 force and moment columns, Cx, Cy, Cz
+/// (`column` 14, 15, 16).
+std::vector<std::pair<double, double>> coefficient_history(const fs::path& output, int column) {
+  std::ifstream f(output / "forces.csv");
   std::string line;
   std::getline(f, line);
-  std::vector<std::pair<double, double>> cx;
+  std::vector<std::pair<double, double>> out;
   while (std::getline(f, line)) {
     std::vector<double> v;
     std::size_t at = 0;
@@ -188,8 +183,20 @@ StartUp start_up(const fs::path& case_file, const std::string& tag) {
       v.push_back(std::stod(line.substr(at, comma - at)));
       at = comma + 1;
     }
-    cx.emplace_back(v[1], v[14]);
+    out.emplace_back(v[1], v[static_cast<std::size_t>(column)]);
   }
+  return out;
+}
+
+StartUp start_up(const fs::path& case_file, const std::string& tag) {
+  const Result r = run(case_file, tag, {});
+  std::ifstream in(r.output / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  StartUp s;
+  s.drag = testing::summary_value(json, "mean_Cx");
+  s.uncovered = testing::summary_value(json, "overset_uncovered_points");
+  s.output = r.output;
+  const auto cx = coefficient_history(r.output, 14);
   double n = 0.0, st = 0.0, sc = 0.0, stt = 0.0, stc = 0.0;
   const double from = cx.back().first - 5.0;
   for (const auto& [t, c] : cx) {
@@ -244,23 +251,41 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   testing::write_validation_section("overset_cylinder_towed", buf);
 }
 
+/// rms of the step-to-step change of Cy after t = `from`: a smooth side force changes little from
+/// one step to the next, an iteration error that alternates does not.
+double side_force_jitter(const fs::path& output, double from) {
+  const auto cy = coefficient_history(output, 15);
+  double sum = 0.0, n = 0.0;
+  for (std::size_t k = 1; k < cy.size(); ++k) {
+    if (cy[k - 1].first < from) continue;
+    sum += (cy[k].second - cy[k - 1].second) * (cy[k].second - cy[k - 1].second);
+    n += 1.0;
+  }
+  return n > 0.0 ? std::sqrt(sum / n) : 0.0;
+}
+
 // The conservative correction of the fringe fluxes (flow.overset.conservative) on the fixed
 // cylinder's impulsive start of the towed comparison (overset_cylinder_start*.toml), against the
 // same run without it. Required (issue 7): the net mass flux through the inner fringes below
 // 1e-6 of their through-flow at every step. Measured (24 Dec, short form): 8.1e-20 with it;
-// 1.2e-3 without it (5.3e-4 before the correction in the corrected run); mean Cx 1.27820 against
-// 1.27767 (+0.042 %), at 3.98 outer iterations a step against 2.54. Bands: the uncorrected
-// imbalance above 1e-4 (there is something to correct, and the report sees it); mean Cx within
-// 0.25 % of the uncorrected run's (the correction moves the fringe fluxes by at most the
-// uncorrected imbalance, 1.2e-3 of the through-flow: twice that). At this outer_tolerance (1e-3)
-// the corrected run's side force jitters from step to step (rms change 4.4e-4, uncorrected
-// 3.2e-7; 2.9e-6 at 1e-5): an iteration error of the correction, documented in docs/overset.md,
-// not asserted here.
+// 1.2e-3 without it; mean Cx 1.27822 against 1.27767 (+0.043 %), at 2.80 outer iterations a step
+// against 2.54. The closed faces' fluxes lag the coupling by an outer iteration; unrelaxed
+// (fringe_relaxation = 1) they carry an alternating mode that the momentum residual does not
+// show, and the side force jittered from step to step: rms change of Cy 4.4e-4 (5.66 read as a
+// Strouhal number), against 1.3e-7 relaxed by 0.5 and 3.2e-7 uncorrected. Bands: the
+// uncorrected imbalance above 1e-4 (there is something to correct, and the report sees it);
+// mean Cx within 0.25 % of the uncorrected run's (the correction moves the fringe fluxes by at
+// most the uncorrected imbalance, 1.2e-3 of the through-flow: twice that); the jitter below
+// 1e-5 (30 times the uncorrected run's, 40 times below the unrelaxed one's), and the unrelaxed
+// run's above 1e-4, so that the relaxation is what the test sees.
 TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
   const std::string suffix = testing::full_validation() ? "" : "_short";
   const fs::path file = test_case("overset_cylinder_start" + suffix + ".toml");
   const Result plain = run(file, "plain" + suffix, {});
   const Result corrected = run(file, "conservative" + suffix, {"flow.overset.conservative=true"});
+  const Result unrelaxed =
+      run(file, "conservative_unrelaxed" + suffix,
+          {"flow.overset.conservative=true", "flow.overset.fringe_relaxation=1"});
   const auto value = [](const Result& r, const std::string& key) {
     std::ifstream in(r.output / "summary.json");
     const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -268,22 +293,40 @@ TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
   };
   const double uncorrected = value(corrected, "fringe_imbalance_uncorrected_max");
   const double drag = value(corrected, "mean_Cx"), plain_drag = value(plain, "mean_Cx");
+  const double outer = value(corrected, "mean_outer_iterations");
+  const double outer_plain = value(plain, "mean_outer_iterations");
+  const double outer_unrelaxed = value(unrelaxed, "mean_outer_iterations");
+  const double from = 3.0;  // past the impulsive start's first transient
+  const double jitter = side_force_jitter(corrected.output, from);
+  const double jitter_plain = side_force_jitter(plain.output, from);
+  const double jitter_unrelaxed = side_force_jitter(unrelaxed.output, from);
+  std::printf("side-force jitter: conservative %.2e, unrelaxed %.2e, plain %.2e\n", jitter,
+              jitter_unrelaxed, jitter_plain);
   EXPECT_EQ(corrected.orphans, 0.0);
   EXPECT_LT(corrected.imbalance, 1e-6);
+  EXPECT_LT(unrelaxed.imbalance, 1e-6);
   EXPECT_GT(uncorrected, 1e-4);
   EXPECT_GT(plain.imbalance, 1e-4);
   EXPECT_NEAR(drag, plain_drag, 0.0025 * plain_drag);
-  char buf[640];
+  EXPECT_LT(jitter, 1e-5);
+  EXPECT_GT(jitter_unrelaxed, 1e-4);
+  char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "### Conservative fringe correction, overset cylinder (issue 7)\n\n"
                 "%s form: the fixed cylinder's impulsive start on the towed case's background, "
-                "with and without `flow.overset.conservative`. Required: the net mass flux "
-                "through the inner fringes below 1e-6 of their through-flow.\n\n"
-                "| run | fringe imbalance, max over the steps | before the correction | mean Cx |\n"
-                "|---|---|---|---|\n| conservative | %.2e | %.2e | %.5f (%+.3f %%) |\n"
-                "| plain | %.2e | - | %.5f |\n",
+                "with and without `flow.overset.conservative` (relaxed by the default "
+                "`fringe_relaxation` 0.5, and unrelaxed). Required: the net mass flux through "
+                "the inner fringes below 1e-6 of their through-flow.\n\n"
+                "| run | fringe imbalance, max over the steps | before the correction | mean Cx | "
+                "outer iterations a step | rms step change of Cy after t = 3 |\n"
+                "|---|---|---|---|---|---|\n"
+                "| conservative | %.2e | %.2e | %.5f (%+.3f %%) | %.2f | %.1e |\n"
+                "| conservative, unrelaxed | %.2e | - | - | %.2f | %.1e |\n"
+                "| plain | %.2e | - | %.5f | %.2f | %.1e |\n",
                 suffix.empty() ? "Full" : "Short", corrected.imbalance, uncorrected, drag,
-                100.0 * (drag / plain_drag - 1.0), plain.imbalance, plain_drag);
+                100.0 * (drag / plain_drag - 1.0), outer, jitter, unrelaxed.imbalance,
+                outer_unrelaxed, jitter_unrelaxed, plain.imbalance, plain_drag, outer_plain,
+                jitter_plain);
   testing::write_validation_section("overset_cylinder_conservative", buf);
 }
 
