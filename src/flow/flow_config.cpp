@@ -197,7 +197,8 @@ const bool declared = [] {
             .add(KeySpec::real("fringe_relaxation", 0.5, "-",
                                "conservative coupling: the fraction of their change the closed "
                                "fringe faces' fluxes take from one outer iteration to the next "
-                               "(1: none); the converged fields do not depend on it")
+                               "(1: none); the fixed point of the outer iterations does not "
+                               "depend on it, and their lag is one of the outer residuals")
                      .range(0.05, 1.0))
             .add(KeySpec::boolean("lagged", true,
                                   "bodies moving relative to each other: assemble the next "

@@ -569,12 +569,14 @@ class FlowJob : public Job {
       return log().info("forces: steady side force (amplitude {:.1e} of {:.3g})", s->lift_amplitude,
                         scale);
     }
-    // noise about a steady side force crosses its mean at irregular intervals; shedding repeats
+    // noise about a steady side force crosses its mean at irregular intervals a few samples
+    // apart; shedding repeats over many
     if (!s->regular()) {
       return log().info(
-          "forces: the side force crosses its mean at irregular intervals ({} cycles of {:.3g} "
-          "to {:.3g} s, amplitude {:.1e}): no periodic shedding, no Strouhal number",
-          s->cycles, s->shortest_period, s->longest_period, s->lift_amplitude);
+          "forces: the side force crosses its mean at irregular or unresolved intervals ({} "
+          "cycles of {:.3g} to {:.3g} s, the shortest over {} samples; amplitude {:.1e}): no "
+          "periodic shedding, no Strouhal number",
+          s->cycles, s->shortest_period, s->longest_period, s->fewest_samples, s->lift_amplitude);
     }
     ctx.summary.set("strouhal", s->strouhal, "-", "f L / V from the side-force period");
     ctx.summary.set("shedding_period", s->period, "s", "period of the side force");

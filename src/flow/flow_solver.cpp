@@ -365,6 +365,11 @@ void FlowSolver::solve_pressure() {
     relax = &fringe_relax_;
   }
   auto div = projection_->divergence(u_, p_, a, nullptr, relax);
+  // The relaxed faces' lag: their fluxes' change since the last iteration, relative to the
+  // fluxes (the momentum residual does not see it).
+  if (relax != nullptr && report_.outer > 0 && relax->size > 0.0) {
+    report_residual(relax->change / relax->size);
+  }
   double mx = 0.0;
   for (double v : div) mx = std::max(mx, std::abs(v));
   report_.continuity_residual = geo_.layout().max(mx);

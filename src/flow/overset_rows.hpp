@@ -39,9 +39,10 @@ struct OversetSettings {
   /// Conservative coupling: between the outer iterations of a step the closed faces' fluxes
   /// move by this fraction of their change, F_k = F_(k-1) + w (F~_k - F_(k-1)), from the
   /// unrelaxed flux of the step's first iteration. The lagged faces otherwise carry an
-  /// oscillating mode that the momentum residual does not show (the cylinder's side force
-  /// jittered by 4e-4 a step at outer_tolerance 1e-3; docs/overset.md). The converged fields
-  /// do not depend on it.
+  /// oscillation that the momentum residual does not show (the cylinder's side force jittered,
+  /// rms step change 4.4e-4, at outer_tolerance 1e-3; docs/overset.md). The fixed point of the
+  /// outer iterations does not depend on it; their lag |F~_k - F_(k-1)| / |F_(k-1)| is one of
+  /// the outer iterations' residuals.
   double fringe_relaxation = 0.5;
   /// Bodies moving relative to each other: the connectivity of the next step is assembled in
   /// its own thread (overset::LaggedAssembler) while the flow solver works on this one, from

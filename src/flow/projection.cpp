@@ -337,6 +337,8 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
   };
   std::vector<FringeFace> fringe_faces;
   std::size_t closed = 0;  // closed faces so far, in loop order (relax)
+  double change = 0.0;     // sum of (F~ - F_previous)^2 over the faces held (relax)
+  double size = 0.0;       // sum of F_previous^2 over them
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const auto ijk = lay.ijk(q);
@@ -364,8 +366,12 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             }
             if (relax != nullptr) {
               const std::size_t face = 6 * q + 2 * uz(d) + (s > 0 ? 1 : 0);
-              auto& [factor, faces, previous] = *relax;
+              auto& faces = relax->faces;
+              auto& previous = relax->previous;
+              const double factor = relax->factor;
               if (closed < faces.size() && faces[closed] == face) {
+                change += (flux - previous[closed]) * (flux - previous[closed]);
+                size += previous[closed] * previous[closed];
                 flux = previous[closed] + factor * (flux - previous[closed]);
                 previous[closed] = flux;
               } else {
@@ -429,12 +435,21 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     std::vector<double> all(net);
     all.insert(all.end(), through.begin(), through.end());
     all.insert(all.end(), area.begin(), area.end());
+    all.push_back(change);
+    all.push_back(size);
     MPI_Allreduce(MPI_IN_PLACE, all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM,
                   lay.comm());
     std::copy(all.begin(), all.begin() + static_cast<long>(nb), net.begin());
     std::copy(all.begin() + static_cast<long>(nb), all.begin() + static_cast<long>(2 * nb),
               through.begin());
-    std::copy(all.begin() + static_cast<long>(2 * nb), all.end(), area.begin());
+    std::copy(all.begin() + static_cast<long>(2 * nb), all.begin() + static_cast<long>(3 * nb),
+              area.begin());
+    change = all[all.size() - 2];
+    size = all.back();
+  }
+  if (relax != nullptr) {
+    relax->change = std::sqrt(change);
+    relax->size = std::sqrt(size);
   }
   FringeBalance fb;
   for (std::size_t b = 0; b < nb; ++b) {

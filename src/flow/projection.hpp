@@ -39,15 +39,22 @@ struct FringeBalance {
 };
 
 /// Under-relaxation of the conservative coupling's closed-face fluxes over a step's outer
-/// iterations (OversetSettings::fringe_relaxation): the caller keeps it, clears `previous` at the
-/// step's first iteration and hands it to the divergence of each iteration's correction.
+/// iterations (OversetSettings::fringe_relaxation): the caller keeps it, clears it at the step's
+/// first iteration and hands it to the divergence of each iteration's correction.
 struct FringeRelaxation {
   double factor = 1.0;
   std::vector<std::size_t> faces;  ///< the closed faces (6 point + 2 direction + side), loop order
-  std::vector<double> previous;    ///< their fluxes in the last iteration
+  std::vector<double> previous;    ///< their relaxed fluxes of the last iteration (before the
+                                   ///< per-region correction)
+  /// The last call's change sqrt(sum (F~_k - F_(k-1))^2) and size sqrt(sum F_(k-1)^2) over the
+  /// faces it held (every rank): their ratio is the outer iterations' lag residual.
+  double change = 0.0;
+  double size = 0.0;
+  /// Forgets the faces and fluxes (the step's first outer iteration).
   void clear() {
     faces.clear();
     previous.clear();
+    change = size = 0.0;
   }
 };
 

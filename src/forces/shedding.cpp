@@ -18,13 +18,18 @@ std::optional<Shedding> analyse_shedding(const std::vector<double>& t,
   double mean = 0.0;
   for (double v : lift) mean += v;
   mean /= static_cast<double>(lift.size());
+  const auto [low, high] = std::minmax_element(lift.begin(), lift.end());
+  const double band = 0.1 * 0.5 * (*high - *low);  // hysteresis below the mean
   std::vector<double> up;
   std::vector<std::size_t> at;
+  bool armed = false;  // below mean - band since the last crossing counted
   for (std::size_t n = 1; n < lift.size(); ++n) {
     const double a = lift[n - 1] - mean, b = lift[n] - mean;
-    if (a < 0.0 && b >= 0.0) {
+    if (a < -band) armed = true;
+    if (armed && a < 0.0 && b >= 0.0) {
       up.push_back(t[n - 1] + (t[n] - t[n - 1]) * (-a) / (b - a));
       at.push_back(n);
+      armed = false;
     }
   }
   if (up.size() < 3) return std::nullopt;
@@ -34,9 +39,11 @@ std::optional<Shedding> analyse_shedding(const std::vector<double>& t,
   s.strouhal = length / (velocity * s.period);
   s.shortest_period = up[1] - up[0];
   s.longest_period = s.shortest_period;
+  s.fewest_samples = static_cast<int>(at[1] - at[0]);
   for (std::size_t n = 2; n < up.size(); ++n) {
     s.shortest_period = std::min(s.shortest_period, up[n] - up[n - 1]);
     s.longest_period = std::max(s.longest_period, up[n] - up[n - 1]);
+    s.fewest_samples = std::min(s.fewest_samples, static_cast<int>(at[n] - at[n - 1]));
   }
   // Time-weighted mean (trapezoids: the samples of variable steps are unevenly spaced).
   double lo = lift[at.front()], hi = lift[at.front()], span = 0.0;

@@ -251,33 +251,40 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   testing::write_validation_section("overset_cylinder_towed", buf);
 }
 
-/// rms of the step-to-step change of Cy after t = `from`: a smooth side force changes little from
-/// one step to the next, an iteration error that alternates does not.
+/// rms of the second difference of Cy from step to step after t = `from`,
+/// c(k+1) - 2 c(k) + c(k-1): it cancels a smooth trend to O(dt^2) but keeps an iteration error
+/// that alternates from step to step (4 times its amplitude).
 double side_force_jitter(const fs::path& output, double from) {
   const auto cy = coefficient_history(output, 15);
   double sum = 0.0, n = 0.0;
-  for (std::size_t k = 1; k < cy.size(); ++k) {
+  for (std::size_t k = 1; k + 1 < cy.size(); ++k) {
     if (cy[k - 1].first < from) continue;
-    sum += (cy[k].second - cy[k - 1].second) * (cy[k].second - cy[k - 1].second);
+    const double d2 = cy[k + 1].second - 2.0 * cy[k].second + cy[k - 1].second;
+    sum += d2 * d2;
     n += 1.0;
   }
   return n > 0.0 ? std::sqrt(sum / n) : 0.0;
 }
 
 // The conservative correction of the fringe fluxes (flow.overset.conservative) on the fixed
-// cylinder's impulsive start of the towed comparison (overset_cylinder_start*.toml), against the
-// same run without it. Required (issue 7): the net mass flux through the inner fringes below
-// 1e-6 of their through-flow at every step. Measured (24 Dec, short form): 8.1e-20 with it;
-// 1.2e-3 without it; mean Cx 1.27822 against 1.27767 (+0.043 %), at 2.80 outer iterations a step
-// against 2.54. The closed faces' fluxes lag the coupling by an outer iteration; unrelaxed
-// (fringe_relaxation = 1) they carry an alternating mode that the momentum residual does not
-// show, and the side force jittered from step to step: rms change of Cy 4.4e-4 (5.66 read as a
-// Strouhal number), against 1.3e-7 relaxed by 0.5 and 3.2e-7 uncorrected. Bands: the
-// uncorrected imbalance above 1e-4 (there is something to correct, and the report sees it);
-// mean Cx within 0.25 % of the uncorrected run's (the correction moves the fringe fluxes by at
-// most the uncorrected imbalance, 1.2e-3 of the through-flow: twice that); the jitter below
-// 1e-5 (30 times the uncorrected run's, 40 times below the unrelaxed one's), and the unrelaxed
-// run's above 1e-4, so that the relaxation is what the test sees.
+// cylinder's impulsive start of the towed comparison (overset_cylinder_start*.toml, before the
+// wake sheds), against the same run without it. Required (issue 7): the net mass flux through
+// the inner fringes below 1e-6 of their through-flow at every step. In a conservative run that
+// figure is zero by construction (each region's faces take the flux that cancels their sum), so
+// its check guards the bookkeeping only (a region without faces); what the correction removes
+// is the imbalance before it. Measured (24 Dec, short form): 8.1e-20 with it; 1.2e-3 without
+// it; mean Cx 1.27822 against 1.27767 (+0.043 %), at 2.80 outer iterations a step against 2.54.
+// The closed faces' fluxes lag the coupling by an outer iteration; unrelaxed
+// (fringe_relaxation = 1) they carried an alternating mode that the momentum residual does not
+// show, and the side force jittered from step to step (its amplitude 8e-4 was read as St 5.66):
+// rms second difference of Cy 7.6e-4 unrelaxed, 1.7e-7 relaxed by 0.5, 1.3e-8 uncorrected.
+// Bands: the uncorrected imbalance above 1e-4 (there is something to correct, and the report
+// sees it); mean Cx within 0.25 % of the uncorrected run's (the correction moves the fringe
+// fluxes by at most the uncorrected imbalance, 1.2e-3 of the through-flow: twice that); the
+// jitter below 1e-5 relaxed (60 times the measured, 75 times below the unrelaxed), and above
+// 1e-4 unrelaxed: that assert records the defect the relaxation removes, in a setting that is
+// not the default, so that the relaxation is what the test sees (a cure of the mode by other
+// means would have to lower it).
 TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
   const std::string suffix = testing::full_validation() ? "" : "_short";
   const fs::path file = test_case("overset_cylinder_start" + suffix + ".toml");
@@ -318,7 +325,7 @@ TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
                 "`fringe_relaxation` 0.5, and unrelaxed). Required: the net mass flux through "
                 "the inner fringes below 1e-6 of their through-flow.\n\n"
                 "| run | fringe imbalance, max over the steps | before the correction | mean Cx | "
-                "outer iterations a step | rms step change of Cy after t = 3 |\n"
+                "outer iterations a step | rms second difference of Cy after t = 3 |\n"
                 "|---|---|---|---|---|---|\n"
                 "| conservative | %.2e | %.2e | %.5f (%+.3f %%) | %.2f | %.1e |\n"
                 "| conservative, unrelaxed | %.2e | - | - | %.2f | %.1e |\n"

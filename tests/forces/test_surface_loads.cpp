@@ -226,4 +226,29 @@ TEST(Shedding, NoiseAboutASteadySideForceIsNotRegular) {
   const auto d = carena::forces::analyse_shedding(td, cdd, drift, 1.0, 1.0);
   ASSERT_TRUE(d.has_value());
   EXPECT_TRUE(d->regular());
+  // Small noise on real shedding (+-0.01, 3 % of its amplitude, every step) adds no crossings: the
+  // hysteresis below the mean. Without it the noise next to a crossing added one (18 cycles
+  // counted instead of 17; checked).
+  std::vector<double> noisy(drift);
+  std::uint32_t seed = 777u;
+  for (double& v : noisy) {
+    seed = 1664525u * seed + 1013904223u;
+    v += 0.02 * (static_cast<double>(seed >> 8) / 16777216.0 - 0.5);
+  }
+  const auto nd = carena::forces::analyse_shedding(td, cdd, noisy, 1.0, 1.0);
+  ASSERT_TRUE(nd.has_value());
+  EXPECT_TRUE(nd->regular());
+  EXPECT_EQ(nd->cycles, d->cycles);
+  EXPECT_NEAR(nd->strouhal, d->strouhal, 1e-3 * d->strouhal);
+  // An odd-even oscillation of the step (+e, -e, ...) repeats exactly, every 2 samples: not
+  // resolved, so not shedding.
+  std::vector<double> odd_even(200), t2(200), cd2(200, 1.3);
+  for (std::size_t n = 0; n < odd_even.size(); ++n) {
+    t2[n] = 0.05 * static_cast<double>(n);
+    odd_even[n] = n % 2 == 0 ? 1e-3 : -1e-3;
+  }
+  const auto oe = carena::forces::analyse_shedding(t2, cd2, odd_even, 1.0, 1.0);
+  ASSERT_TRUE(oe.has_value());
+  EXPECT_EQ(oe->fewest_samples, 2);
+  EXPECT_FALSE(oe->regular());
 }

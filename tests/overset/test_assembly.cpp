@@ -153,11 +153,12 @@ TEST(Assembly, WallBoundedGridKeepsItsWallLayersAgainstAFinerEqualGrid) {
   // O-grid point it covers except the first wall_layers index layers next to the wall. Those
   // stay active; the next two (the fringe depth) are receptors and the rest holes. Without
   // the wall layers the finer box would leave the O-grid only the points the donor-quality
-  // passes force active (j = 0 and 1 here: the box's own receptors next to the wall need them).
+  // passes force active (j = 0 and 1 here: the box's own receptors next to the wall need them),
+  // so 3 and 4 layers are checked (2 would pass with the layers ignored).
   const grid::Block cyl = ogrid_block("cyl", 0.0, 0.0, 0.5, 1.5, 33, 11, 0.0, 0.2, 2);
   const grid::Block fine = box_block("fine", -1.6, 1.6, 129, -1.6, 1.6, 129, 0.0, 0.2, 2);
   const std::vector<BlockView> views{view_of(fine, 0, 1), view_of(cyl, 1, 1)};
-  for (int layers : {2, 4}) {
+  for (int layers : {3, 4}) {
     AssemblyOptions options;
     options.wall_layers = layers;
     const Connectivity con = Assembler(options).assemble(views);
@@ -173,8 +174,8 @@ TEST(Assembly, WallBoundedGridKeepsItsWallLayersAgainstAFinerEqualGrid) {
       }
     }
     EXPECT_EQ(wrong, 0u) << "wall_layers " << layers;
-    // The finer box is never taken over: every box point off its hole's forced layers
-    // (within two of its cells, 0.025 each, of the wall) stays active.
+    // The finer box is never taken over: every box point beyond r = 0.6 (four of its cells
+    // from the wall, clear of the forced layers within two cells of its hole) stays active.
     std::size_t box_not_active = 0;
     for (std::size_t p = 0; p < views[0].size(); ++p) {
       box_not_active += con.iblank[0][p] != 1 && views[0].point(p).head<2>().norm() > 0.6;
