@@ -9,7 +9,9 @@ usage: compare_cylinder.py OUT_DIR [KIND CARENA_WALL OPENFOAM_WALL AVG_FROM]...
 import json
 import os
 import platform
+import re
 import sys
+import tomllib
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cylinder"))
 from analyse_openfoam import read_coefficients, shedding  # noqa: E402
@@ -45,13 +47,25 @@ def count(path, prefix):
 
 def main():
     out, args = sys.argv[1], sys.argv[2:]
-    result = {"case": "cylinder Re 100 on overset grids, dt 0.05, one process each; OpenFOAM's "
-                      "absolute residual controls are never met, so it takes its 6 outer "
-                      "iterations every step, carena stops at 1e-3 relative",
+    # the settings each code ran with, read from its run folder (not from this environment)
+    first = args[0]
+    with open(os.path.join(out, "openfoam-" + first, "system", "fvSolution")) as f:
+        fv = f.read()
+    outer = int(re.search(r"nOuterCorrectors\s+(\d+);", fv).group(1))
+    rel = re.search(r"U \{ tolerance 0; relTol ([0-9.eE+-]+); \}", fv)
+    control = ("U's initial residual %s of the step's first (then one final iteration)" %
+               rel.group(1) if rel else "absolute U 1e-5, p 1e-4, never met in these runs")
+    with open(os.path.join(out, "carena-" + first, "case.effective.toml"), "rb") as f:
+        flow = tomllib.load(f)["flow"]
+    result = {"case": "cylinder Re 100 on overset grids, dt 0.05, one process each; carena stops "
+                      "its outer iterations where the momentum residual has fallen by %g from "
+                      "the residual of the last step's fields (at most %d)" %
+                      (flow["outer_tolerance"], flow["max_outer"]),
               "machine": {"logical_cpus": os.cpu_count(), "kernel": platform.release()},
               "openfoam_setup": "overPimpleDyMFoam v1912, dynamicOversetFvMesh, inverseDistance, "
-                                "backward, linearUpwind, PIMPLE 6 outer x 2 correctors, "
-                                "relaxation U 0.9 p 0.5, p PBiCGStab+DILU",
+                                "backward, linearUpwind, PIMPLE at most %d outer x 2 correctors "
+                                "(residual control: %s), relaxation U 0.9 p 0.5, "
+                                "p PBiCGStab+DILU" % (outer, control),
               "cases": {}}
     histories = {}
     for i in range(0, len(args), 4):
@@ -68,7 +82,8 @@ def main():
                   "overset_receptors": s.get("overset_receptors", {}).get("value"),
                   "overset_holes": s.get("overset_holes", {}).get("value")}
         openfoam = {"wall_s": of_wall, "steps": count(log, "Time ="),
-                    "outer_iterations": count(log, "PIMPLE: iteration")}
+                    "outer_iterations": count(log, "PIMPLE: iteration"),
+                    "steps_converged": count(log, "PIMPLE: converged in")}
         if kind == "fixed":
             try:
                 carena["figures"] = shedding(ct, cx, cy, t0, "carena forces.csv")

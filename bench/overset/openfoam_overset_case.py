@@ -66,6 +66,12 @@ def background_mesh(kind):
     return "".join(out)
 
 
+def residual_control(u_rel_tol):
+    if u_rel_tol > 0.0:
+        return "        U { tolerance 0; relTol %g; }" % u_rel_tol
+    return "        U { tolerance 1e-5; relTol 0; }\n        p { tolerance 1e-4; relTol 0; }"
+
+
 class OGrid:
     cells_around = 128
     cells_radial = 60
@@ -84,6 +90,11 @@ def main():
     p.add_argument("--relax-u", type=float, default=0.9)
     p.add_argument("--relax-p", type=float, default=0.5)
     p.add_argument("--np", type=int, default=1)
+    # > 0: stop the PIMPLE loop when U's initial residual has fallen by this factor from the
+    # step's first outer iteration (then one final iteration), comparable to carena's
+    # outer_tolerance but not the same (bench/overset/cylinder); 0: absolute controls (U 1e-5,
+    # p 1e-4), which these runs never meet
+    p.add_argument("--u-rel-tol", type=float, default=0.0)
     a = p.parse_args()
     c = a.case
     body = c + "/cylinderMesh"
@@ -154,12 +165,12 @@ PIMPLE
     pRefValue 0;
     residualControl
     {
-        U { tolerance 1e-5; relTol 0; }
-        p { tolerance 1e-4; relTol 0; }
+%s
     }
 }
 relaxationFactors { fields { p %g; pFinal 1; } equations { U %g; UFinal 1; } }
-""" % (a.outer_correctors, a.correctors, corner, a.relax_p, a.relax_u))
+""" % (a.outer_correctors, a.correctors, corner, residual_control(a.u_rel_tol), a.relax_p,
+       a.relax_u))
     write_laminar_run(c, a.np)
     su = "(%g %g %g)" % stream
     if a.kind == "fixed":
