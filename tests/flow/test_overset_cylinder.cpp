@@ -251,6 +251,49 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
   testing::write_validation_section("overset_cylinder_towed", buf);
 }
 
+// The shedding cylinder's O-grid towed at 1 m/s through fluid at rest for 150 D
+// (cases/overset_cylinder_towed_re100.toml, assembled every step, lagged), against the single
+// O-grid of issue 3 (cases/cylinder_re100.toml, the same cells) with its far field moved out to
+// 480 D from the axis (rows added outside; its domain study in test_cylinder.cpp). Full form
+// only: the towed run takes about 40 minutes on one core.
+//
+// Why the unconfined single O-grid: a fixed body's far field imposes the undisturbed stream where
+// it flows in and p = 0 where it flows out, which neglects the body's own far-field disturbance
+// (in 2D it decays as 1/r); it holds the 30 D O-grid's Cd 1.4 % above its limit (30, 60, 120,
+// 240, 480 D: 1.3273, 1.3157, 1.3106, 1.3090, 1.3086), and a fixed body's Cartesian background
+// moves by up to 1.7 % with where its inflow and side faces sit (docs/overset.md, the far field).
+// The towed body's far field is at rest and imposes no velocity (p = 0 everywhere), 105 to 165 D
+// from the body; its sides at 30 D or 120 D moved Cd by 0.015 %. Like is compared with like when
+// the single O-grid's far field is converged too. Required (issue 7): St and mean Cd within 1 %.
+// Measured (23 and 24 Dec, one core): towed St 0.16284, Cd 1.31152 (0 orphans); single O-grid at
+// 480 D St 0.16235, Cd 1.30865: +0.30 %, +0.22 %. (Against the 30 D O-grid: -0.6 %, -1.2 %.)
+TEST(OversetCylinder, TowedSheddingMatchesTheUnconfinedSingleOGrid) {
+  if (!testing::full_validation()) {
+    GTEST_SKIP() << "full form only (CARENA_VALIDATE_FULL=1): the towed run takes 40 minutes";
+  }
+  const Result single = run(shipped("cylinder_re100.toml"), "single_480D",
+                            {"grid.ogrid.outer_radius=480 m", "grid.ogrid.nj=149"});
+  const Result towed = run(shipped("overset_cylinder_towed_re100.toml"), "towed_shedding", {});
+  EXPECT_EQ(towed.orphans, 0.0);
+  EXPECT_GT(towed.receptors, 0.0);
+  EXPECT_NEAR(towed.strouhal, single.strouhal, 0.01 * single.strouhal);
+  EXPECT_NEAR(towed.drag, single.drag, 0.01 * single.drag);
+  char buf[768];
+  std::snprintf(buf, sizeof buf,
+                "### Overset cylinder towed through fluid at rest, shedding (issue 7)\n\n"
+                "Full form: cases/overset_cylinder_towed_re100.toml (the body O-grid towed 150 D, "
+                "assembled every step) against the single O-grid of cases/cylinder_re100.toml "
+                "with its far field at 480 D (the towed body's far field imposes no velocity and "
+                "lies 105 to 165 D away; docs/overset.md). Required: within 1 %%.\n\n"
+                "| run | St | mean Cd | lift amplitude | orphans |\n|---|---|---|---|---|\n"
+                "| single O-grid, 480 D | %.5f | %.5f | %.4f | - |\n"
+                "| towed | %.5f (%+.2f %%) | %.5f (%+.2f %%) | %.4f | %.0f |\n",
+                single.strouhal, single.drag, single.lift, towed.strouhal,
+                100.0 * (towed.strouhal / single.strouhal - 1.0), towed.drag,
+                100.0 * (towed.drag / single.drag - 1.0), towed.lift, towed.orphans);
+  testing::write_validation_section("overset_cylinder_towed_shedding", buf);
+}
+
 /// rms of the second difference of Cy from step to step after t = `from`,
 /// c(k+1) - 2 c(k) + c(k-1): it cancels a smooth trend to O(dt^2) but keeps an iteration error
 /// that alternates from step to step (4 times its amplitude).
