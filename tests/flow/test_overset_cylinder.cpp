@@ -10,17 +10,17 @@
 // single 129 x 97 St 0.1639, Cd 1.3273; two levels St 0.1629, Cd 1.3189 (-0.6 %, -0.6 %);
 // three levels St 0.1640, Cd 1.3255 (+0.7 %, +0.5 % against two).
 //
-// Short form (CI): the single O-grid and two levels; three levels too with
-// CARENA_OVERSET_NESTED_SHORT=1 (a minute more than CI's time allows). Every grid with half the
-// points in each direction (the single O-grid's
+// Short form (CI): the single O-grid, two levels and three (CARENA_OVERSET_NESTED_SHORT=0 leaves
+// the three out). Every grid with half the points in each direction (the single O-grid's
 // short form, 65 x 49), t = 100, figures from t = 60. Measured (23 Dec): single St 0.1563,
-// Cd 1.2840; two levels St 0.1556, Cd 1.2778 (-0.45 %, -0.49 %). Three levels (18 Dec, before
-// the trapezoidal half-face flux at the wall moved every Cd by 0.3 to 1.3 %: single 0.1565,
-// 1.2680, two 0.1558, 1.2625): St 0.1585, Cd 1.2835 (+1.7 %, +1.7 % against two: the coarse wake
-// box, h = 0.3, resolves the near wake better than the coarse background there). Bands: two
-// levels within 1 % of the single O-grid (the band, met on the coarse grids too), three
-// within 2.5 % of two (the measured departure times 1.5); a broken coupling moves St by tens of
-// percent or stops the shedding.
+// Cd 1.2840; two levels St 0.1556, Cd 1.2778 (-0.45 %, -0.49 %); three levels (24 Dec) St
+// 0.15819, Cd 1.29861, 0 orphans (+1.66 %, +1.63 % against two: the coarse wake box, h = 0.3,
+// resolves the near wake better than the coarse background there, h = 0.4 and more; 18 Dec,
+// before the trapezoidal half-face flux at the wall, +1.7 %, +1.7 %). Bands: two levels within
+// 1 % of the single O-grid (the band, met on the coarse grids too), three within 2.5 %
+// of two (the measured departure times 1.5; the 1 % holds on the full grids, +0.7 %,
+// +0.5 %, and is asserted there); a broken coupling moves St by tens of percent or stops the
+// shedding.
 //
 // Mass imbalance of the fringes (interpolation does not conserve mass): measured 2.2e-3 (two)
 // and 1.2e-2 (three) of the through-flow on the short grids, 8.4e-4 and 3.4e-3 on the shipped
@@ -122,10 +122,10 @@ TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
     EXPECT_LT(two.imbalance, 2e-2);
     EXPECT_NEAR(two.strouhal, single.strouhal, 0.01 * single.strouhal);
     EXPECT_NEAR(two.drag, single.drag, 0.01 * single.drag);
-    // three levels (tests/flow/cases/overset_cylinder_nested_short.toml, about a minute) only
-    // with CARENA_OVERSET_NESTED_SHORT=1: CI's time is short
+    // three levels (tests/flow/cases/overset_cylinder_nested_short.toml, about a minute; CI
+    // runs it; CARENA_OVERSET_NESTED_SHORT=0 leaves it out)
     Result three = two;
-    if (const char* v = std::getenv("CARENA_OVERSET_NESTED_SHORT"); v && std::string(v) == "1") {
+    if (const char* v = std::getenv("CARENA_OVERSET_NESTED_SHORT"); !v || std::string(v) != "0") {
       three = run(test_case("overset_cylinder_nested_short.toml"), "short_three", {});
       EXPECT_EQ(three.orphans, 0.0);
       EXPECT_LT(three.imbalance, 2e-2);
@@ -135,9 +135,8 @@ TEST(OversetCylinder, Re100MatchesTheSingleOGrid) {
     report(
         "Short form: every grid with half the points of the shipped cases in each direction, "
         "t = 100, figures from t = 60; bands: two levels within 1 % of the single O-grid, "
-        "three within 2.5 % of two (run with CARENA_OVERSET_NESTED_SHORT=1; otherwise the "
-        "three-level row repeats the two-level one) (justified in "
-        "tests/flow/test_overset_cylinder.cpp).",
+        "three within 2.5 % of two (with CARENA_OVERSET_NESTED_SHORT=0 the three-level row "
+        "repeats the two-level one) (justified in tests/flow/test_overset_cylinder.cpp).",
         single, two, three);
     return;
   }
