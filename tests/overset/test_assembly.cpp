@@ -3,6 +3,7 @@
 // repeated assemblies (warm start, rigid groups) equal to fresh ones.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -128,6 +129,48 @@ TEST(Assembly, ThreeLevelNestingHasNoOrphans) {
     bg_active_inside += con.iblank[0][p] == 1 && std::abs(x.x()) < 1.0 && std::abs(x.y()) < 1.0;
   }
   EXPECT_EQ(bg_active_inside, 0u);
+}
+
+TEST(Assembly, FourLevelNestingTakesEachDonorFromTheLevelAbove) {
+  // The propeller-in-rudder-box-in-hull-in-background nesting, in 2D: a cylinder O-grid
+  // (priority 3) in a box (2) in a larger box (1) in the background (0). The larger box's cells
+  // (0.075) are a little finer than the inner box's (0.08), so that the priorities, not the
+  // cell sizes, must decide between them. Every level's outer receptors take their donors from
+  // the next level out, none is orphaned, and no level stays active in the interior of the
+  // next level in.
+  const grid::Block bg = box_block("bg", -6.0, 6.0, 41, -6.0, 6.0, 41, 0.0, 0.2, 2);
+  const grid::Block outer = box_block("outer", -3.0, 3.0, 81, -3.0, 3.0, 81, 0.0, 0.2, 2, true);
+  const grid::Block inner = box_block("inner", -1.6, 1.6, 41, -1.6, 1.6, 41, 0.0, 0.2, 2, true);
+  const grid::Block cyl = ogrid_block("cyl", 0.0, 0.0, 0.5, 1.0, 81, 16, 0.0, 0.2, 2, 1.05);
+  const std::vector<BlockView> views{view_of(bg, 0, 0), view_of(outer, 0, 1), view_of(inner, 0, 2),
+                                     view_of(cyl, 1, 3)};
+  const Connectivity con = Assembler().assemble(views);
+  EXPECT_EQ(con.stats.orphans, 0u) << con.summary();
+  expect_consistent(views, con, 2);
+  std::array<std::size_t, 4> outer_fringe{}, from_next_out{};
+  for (const auto& r : con.receptors) {
+    if (r.block == 0 || r.kind != FringeKind::Outer) continue;
+    const auto level = static_cast<std::size_t>(r.block);
+    ++outer_fringe[level];
+    from_next_out[level] += r.donor_block == r.block - 1;
+  }
+  for (std::size_t level = 1; level < 4; ++level) {
+    EXPECT_GT(outer_fringe[level], 0u) << "level " << level;
+    EXPECT_EQ(from_next_out[level], outer_fringe[level]) << "level " << level;
+  }
+  // No level active inside the next level in, beyond the overlap its fringe and donors need
+  // (half widths 3, 1.6 and the O-grid's r = 1, less about two cells of the outer level).
+  const std::array<double, 3> half{3.0 - 0.6, 1.6 - 0.15, 1.0 - 0.16};
+  for (std::size_t level = 0; level < 3; ++level) {
+    std::size_t active_inside = 0;
+    for (std::size_t p = 0; p < views[level].size(); ++p) {
+      const auto x = views[level].point(p);
+      const bool inside = level < 2 ? std::max(std::abs(x.x()), std::abs(x.y())) < half[level]
+                                    : x.head<2>().norm() < half[level];
+      active_inside += con.iblank[level][p] == 1 && inside;
+    }
+    EXPECT_EQ(active_inside, 0u) << "level " << level;
+  }
 }
 
 TEST(Assembly, EqualPrioritiesLetTheFinerGridWin) {
