@@ -399,10 +399,19 @@ class FlowJob : public Job {
     std::vector<std::string> extra;
     if (turbulence_)
       for (const auto& f : turbulence_->output_fields()) extra.push_back(f.name);
-    if (!iblank_.empty()) extra.emplace_back("iblank");  // 1 active, 0 hole, -1 fringe
+    // iblank (1 active, 0 hole, -1 fringe; the last output array) goes to the writer as the
+    // blocks' own, which writes it with vtkGhostType: ParaView then hides the cells that touch
+    // a hole.
+    const bool blanked = !iblank_.empty();
     std::vector<io::VtkBlockFields> fields;
     for (std::size_t gb = 0; gb < grid_.blocks.size(); ++gb) {
       const auto& block = grid_.blocks[gb];
+      if (blanked) {
+        const auto& values = full[gb][count - 1];
+        auto& ib = placed.blocks[gb].iblank();
+        ib.resize(values.size());
+        for (std::size_t b = 0; b < values.size(); ++b) ib[b] = static_cast<int>(values[b]);
+      }
       if (solver_->moves(static_cast<int>(gb))) {
         grid::Block& pb = placed.blocks[gb];
         for (std::size_t b = 0; b < pb.size(); ++b) {

@@ -30,3 +30,16 @@ set_tests_properties(io.plot3d_sample.read_by_vtk PROPERTIES LABELS unit
 # Checkpoint/restart (HDF5): round trips, keep-last-N, corrupt files, writers killed by SIGKILL.
 carena_add_gtest(test_checkpoint LABELS unit SOURCES test_checkpoint.cpp
   test_checkpoint_folder.cpp PARTS core grid io)
+
+# A flow run on overset grids (the fixed cylinder's start, two steps), its VTK output read back
+# with VTK's own readers: iblank against the exported receptors and orphans, holes hidden.
+set(_overset_vtk ${PROJECT_BINARY_DIR}/test-output/overset_vtk)
+add_test(NAME io.overset_vtk.run
+  COMMAND $<TARGET_FILE:carena> run ${PROJECT_SOURCE_DIR}/tests/flow/cases/overset_cylinder_start_short.toml
+    -o ${_overset_vtk} --overwrite --set flow.t_end=0.1 --set "flow.forces.average_from=\"0 s\"")
+set_tests_properties(io.overset_vtk.run PROPERTIES LABELS regression FIXTURES_SETUP io_overset_vtk
+  TIMEOUT 120)
+add_test(NAME io.overset_vtk.read_back
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_overset_vtk.py ${_overset_vtk})
+set_tests_properties(io.overset_vtk.read_back PROPERTIES LABELS regression
+  FIXTURES_REQUIRED io_overset_vtk SKIP_RETURN_CODE 77 TIMEOUT 120)
