@@ -47,15 +47,27 @@ def count(path, prefix):
 
 def main():
     out, args = sys.argv[1], sys.argv[2:]
-    # the settings each code ran with, read from its run folder (not from this environment)
+    if len(args) < 4 or len(args) % 4:
+        sys.exit("bench/overset/compare_cylinder.py: expected OUT then (case carena_wall "
+                 "openfoam_wall average_from) for each case, got %s" % " ".join(args))
+    # the settings each code ran with, read from the first case's run folders (every case of a
+    # bench/overset/cylinder run takes the same), not from this environment
     first = args[0]
-    with open(os.path.join(out, "openfoam-" + first, "system", "fvSolution")) as f:
+    fv_path = os.path.join(out, "openfoam-" + first, "system", "fvSolution")
+    toml_path = os.path.join(out, "carena-" + first, "case.effective.toml")
+    for path in (fv_path, toml_path):
+        if not os.path.exists(path):
+            sys.exit("bench/overset/compare_cylinder.py: %s missing" % path)
+    with open(fv_path) as f:
         fv = f.read()
-    outer = int(re.search(r"nOuterCorrectors\s+(\d+);", fv).group(1))
+    found = re.search(r"nOuterCorrectors\s+(\d+);", fv)
+    if not found:
+        sys.exit("bench/overset/compare_cylinder.py: no nOuterCorrectors in %s" % fv_path)
+    outer = int(found.group(1))
     rel = re.search(r"U \{ tolerance 0; relTol ([0-9.eE+-]+); \}", fv)
     control = ("U's initial residual %s of the step's first (then one final iteration)" %
                rel.group(1) if rel else "absolute U 1e-5, p 1e-4, never met in these runs")
-    with open(os.path.join(out, "carena-" + first, "case.effective.toml"), "rb") as f:
+    with open(toml_path, "rb") as f:
         flow = tomllib.load(f)["flow"]
     result = {"case": "cylinder Re 100 on overset grids, dt 0.05, one process each; carena stops "
                       "its outer iterations where the momentum residual has fallen by %g from "

@@ -34,7 +34,11 @@ def main():
               "runs": {}}
     for mode in ("lagged", "direct"):
         run = os.path.join(out, "share-" + mode)
-        s = json.load(open(os.path.join(run, "summary.json")))
+        summary = os.path.join(run, "summary.json")
+        if not os.path.exists(summary):
+            sys.exit("bench/overset/compare_share.py: %s missing (did the %s run finish?)" %
+                     (summary, mode))
+        s = json.load(open(summary))
         res = s["results"]
         timers = stages(os.path.join(run, "carena.log"))
         total = sum(v for k, v in timers.items() if ": of it," not in k)

@@ -113,7 +113,8 @@ carena_add_gtest(test_flow_cylinder LABELS validation SOURCES test_cylinder.cpp
   PARTS core grid parallel io forces overset motion flow TIMEOUT 7200 ENVIRONMENT ${_flow_env} COST 28)
 
 # Cylinder at Re 100 on overset grids (two and three levels) against the single O-grid; the
-# full form runs the shipped cases (about 20 minutes on one core).
+# full form runs the shipped cases, the towed shedding one among them (about an hour on one
+# core).
 # A body moved by the flow ([flow.body]) against the unsteady Stokes theory (about 15 s short).
 carena_add_gtest(test_body_motion LABELS validation SOURCES test_body_motion.cpp
   PARTS core grid parallel io forces overset motion flow TIMEOUT 1800 ENVIRONMENT ${_flow_env} COST 8)

@@ -23,8 +23,9 @@
 // shedding.
 //
 // Mass imbalance of the fringes (interpolation does not conserve mass): measured 2.2e-3 (two)
-// and 1.2e-2 (three) of the through-flow on the short grids, 8.4e-4 and 3.4e-3 on the shipped
-// ones; it falls at second order with h. Bounds: 1.5 times the measured, 2e-2 short, 5e-3 full.
+// and 1.1e-2 (three, 24 Dec; 1.2e-2 on 18 Dec) of the through-flow on the short grids, 8.4e-4
+// and 3.4e-3 on the shipped ones; it falls at second order with h. Bounds: 2e-2 short (1.8
+// times the largest measured), 5e-3 full (1.5 times).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -27,8 +27,6 @@ except ImportError as error:
 
 def fringe_points(path):
     """{(block, i, j, k)} of a receptors.csv or orphans.csv (block, kind, i, j, k, ...)."""
-    if not os.path.exists(path):
-        return set()
     with open(path) as f:
         rows = list(csv.reader(f))
     return {(int(r[0]), int(r[2]), int(r[3]), int(r[4])) for r in rows[1:] if r}
@@ -36,12 +34,21 @@ def fringe_points(path):
 
 def main(run):
     failures = []
-    pvd = ET.parse(os.path.join(run, "fields.pvd")).getroot()
-    last = pvd.findall("./Collection/DataSet")[-1].get("file")
+    needed = [os.path.join(run, "fields.pvd"), os.path.join(run, "overset", "receptors.csv"),
+              os.path.join(run, "overset", "orphans.csv")]
+    missing = [p for p in needed if not os.path.exists(p)]
+    if missing:
+        print("FAIL: missing " + ", ".join(missing))
+        return 1
+    entries = ET.parse(needed[0]).getroot().findall("./Collection/DataSet")
+    if not entries:
+        print(f"FAIL: {needed[0]} lists no output")
+        return 1
+    last = entries[-1].get("file")
     vtm = ET.parse(os.path.join(run, last)).getroot()
     blocks = sorted(vtm.findall(".//DataSet"), key=lambda d: int(d.get("index")))
-    fringe = fringe_points(os.path.join(run, "overset", "receptors.csv"))
-    orphans = fringe_points(os.path.join(run, "overset", "orphans.csv"))
+    fringe = fringe_points(needed[1])
+    orphans = fringe_points(needed[2])
     if not fringe:
         failures.append("overset/receptors.csv lists no receptor")
     minus, holes, hole_receptors = set(), 0, 0
@@ -55,6 +62,8 @@ def main(run):
         if ib is None:
             failures.append(f"block {b} ({entry.get('name')}): no iblank array")
             continue
+        if ib.GetDataTypeAsString() != "int":
+            failures.append(f"block {b}: iblank is {ib.GetDataTypeAsString()}, not Int32")
         values = [int(ib.GetValue(m)) for m in range(grid.GetNumberOfPoints())]
         if set(values) - {1, 0, -1}:
             failures.append(f"block {b}: iblank values {sorted(set(values))}")
