@@ -259,9 +259,10 @@ TEST(OversetCylinder, TowedBodyGridMatchesTheFixedOne) {
 //
 // Why the unconfined single O-grid: a fixed body's far field imposes the undisturbed stream where
 // it flows in and p = 0 where it flows out, which neglects the body's own far-field disturbance
-// (in 2D it decays as 1/r); it holds the 30 D O-grid's Cd 1.4 % above its limit (30, 60, 120,
-// 240, 480 D: 1.3273, 1.3157, 1.3106, 1.3090, 1.3086), and a fixed body's Cartesian background
-// moves by up to 1.7 % with where its inflow and side faces sit (docs/overset.md, the far field).
+// (in 2D it decays as 1/r). The 30 D O-grid's Cd is 1.4 % above its limit (30, 60, 120, 240,
+// 480 D: 1.3273, 1.3157, 1.3106, 1.3090, 1.3086), and a fixed body's Cartesian background moves
+// by up to 1.7 % with where its inflow and side faces sit (docs/overset.md, the far field; that
+// condition the likely cause, not shown).
 // The towed body's far field is at rest and imposes no velocity (p = 0 everywhere), 105 to 165 D
 // from the body; its sides at 30 D or 120 D moved Cd by 0.015 %. Like is compared with like when
 // the single O-grid's far field is converged too. Required (issue 7): St and mean Cd within 1 %.
