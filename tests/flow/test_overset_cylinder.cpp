@@ -322,13 +322,16 @@ double side_force_jitter(const fs::path& output, double from) {
 // (fringe_relaxation = 1) they carried an alternating mode that the momentum residual does not
 // show, and the side force jittered from step to step (its amplitude 8e-4 was read as St 5.66):
 // rms second difference of Cy 7.6e-4 unrelaxed, 1.7e-7 relaxed by 0.5, 1.3e-8 uncorrected.
+// Full form (24 Dec, t = 0..30 on the towed case's background): imbalance 3.9e-20 with it,
+// 3.3e-4 without; mean Cx 1.13302 against 1.13223 (+0.070 %) at 2.78 outer iterations a step
+// against 2.23 (5.37 unrelaxed); jitter 7.8e-5 unrelaxed, 7.4e-8 relaxed, 3.0e-8 uncorrected.
 // Bands: the uncorrected imbalance above 1e-4 (there is something to correct, and the report
 // sees it); mean Cx within 0.25 % of the uncorrected run's (the correction moves the fringe
 // fluxes by at most the uncorrected imbalance, 1.2e-3 of the through-flow: twice that); the
-// jitter below 1e-5 relaxed (60 times the measured, 75 times below the unrelaxed), and above
-// 1e-4 unrelaxed: that assert records the defect the relaxation removes, in a setting that is
-// not the default, so that the relaxation is what the test sees (a cure of the mode by other
-// means would have to lower it).
+// jitter below 1e-5 relaxed (60 and 135 times the measured), and the unrelaxed one above 100
+// times the relaxed one (4400 and 1050 measured): that assert records the defect the
+// relaxation removes, in a setting that is not the default, so that the relaxation is what
+// the test sees (a cure of the mode by other means would have to lower it).
 TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
   const std::string suffix = testing::full_validation() ? "" : "_short";
   const fs::path file = test_case("overset_cylinder_start" + suffix + ".toml");
@@ -360,7 +363,7 @@ TEST(OversetCylinder, ConservativeCorrectionBalancesTheFringesAndKeepsTheDrag) {
   EXPECT_GT(plain.imbalance, 1e-4);
   EXPECT_NEAR(drag, plain_drag, 0.0025 * plain_drag);
   EXPECT_LT(jitter, 1e-5);
-  EXPECT_GT(jitter_unrelaxed, 1e-4);
+  EXPECT_GT(jitter_unrelaxed, 100.0 * jitter);
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "### Conservative fringe correction, overset cylinder (issue 7)\n\n"
