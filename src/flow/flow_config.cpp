@@ -320,6 +320,11 @@ FlowCaseSpec read_flow_config(Case& config) {
     spec.settings.overset.assembly.wall_layers = o.integer32("wall_layers");
     spec.settings.overset.conservative = o.boolean("conservative");
     spec.settings.overset.fringe_relaxation = o.real("fringe_relaxation");
+    if (o.given("fringe_relaxation") && !spec.settings.overset.conservative) {
+      o.fail("fringe_relaxation",
+             "relaxes the conservative coupling's closed faces and has no effect without it: set "
+             "conservative = true, or remove the key");
+    }
     spec.settings.overset.lagged = o.boolean("lagged");
     spec.write_connectivity = o.boolean("write_connectivity");
   }

@@ -27,6 +27,12 @@ add_test(NAME cli.unknown_job COMMAND carena check ${_cases}/unknown_job.toml)
 set_tests_properties(cli.unknown_job PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "unknown_job.toml:3: key 'case.job': unknown job 'manouver'")
 
+add_test(NAME cli.check_relaxation_without_conservative
+  COMMAND carena check ${_cases}/relaxation_without_conservative.toml)
+set_tests_properties(cli.check_relaxation_without_conservative PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION
+  "relaxation_without_conservative.toml:32: key 'flow.overset.fringe_relaxation'.*no effect without it")
+
 add_test(NAME docs.case_reference_is_current
   COMMAND ${CMAKE_COMMAND} -DCARENA=$<TARGET_FILE:carena>
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case-reference.md
