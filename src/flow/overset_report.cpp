@@ -35,9 +35,10 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
   const OversetRows& rows = solver.overset();
   if (!ctx.writer) return;
   log().info("overset connectivity ({:.3f} s):\n{}", con.stats.seconds_total, con.summary());
-  if (!con.orphans.empty())
+  if (!con.orphans.empty()) {
     log().warn("{} orphan point(s) take the mean of their active neighbours; see {}",
                con.orphans.size(), (ctx.output / "overset" / "orphans.csv").string());
+  }
   if (write_csv) con.write_csv(ctx.output / "overset");
   ctx.summary.set("overset_receptors", static_cast<double>(rows.receptors()), "-",
                   "fringe points interpolated from donor cells");
@@ -115,9 +116,10 @@ std::string overset_state_text(const FlowSettings& f, const grid::Grid& grid) {
   for (const int v : o.group) text += fmt::format(" g{}", v);
   for (const int v : f.moving_blocks) text += fmt::format(" m{}", v);
   double sum = 0.0;  // the blocks' positions as built
-  for (const auto& b : grid.blocks)
+  for (const auto& b : grid.blocks) {
     for (int c = 0; c < 3; ++c)
       for (const double x : b.coord(c)) sum += x * (1.0 + 0.1 * c);
+  }
   return text + fmt::format(" x{:.12e}", sum);
 }
 

@@ -123,14 +123,16 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
   for (std::size_t mi = 0; mi < matches_.size(); ++mi) {
     const auto& m = matches_[mi];
     const auto& r = ranges_[mi];
-    for (int k = r[2][0]; k <= r[2][1]; ++k)
-      for (int j = r[1][0]; j <= r[1][1]; ++j)
+    for (int k = r[2][0]; k <= r[2][1]; ++k) {
+      for (int j = r[1][0]; j <= r[1][1]; ++j) {
         for (int i = r[0][0]; i <= r[0][1]; ++i) {
           const std::array<int, 3> p{i, j, k};
           const long x = find(index(m.block, p));
           const long y = find(index(m.partner_block, m.to_partner.apply(p)));
           if (x != y) parent_[ul(std::max(x, y))] = std::min(x, y);
         }
+      }
+    }
   }
   source_.assign(size_, -1);
   unknown_.assign(size_, -1);
@@ -138,8 +140,8 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
   pinched_points_.assign(size_, 0);
   for (int b = 0; b < blocks(); ++b) {
     const Box& box = boxes_[uz(b)];
-    for (int k = -box.lo[2]; k < box.real[2] + box.hi[2]; ++k)
-      for (int j = -box.lo[1]; j < box.real[1] + box.hi[1]; ++j)
+    for (int k = -box.lo[2]; k < box.real[2] + box.hi[2]; ++k) {
+      for (int j = -box.lo[1]; j < box.real[1] + box.hi[1]; ++j) {
         for (int i = -box.lo[0]; i < box.real[0] + box.hi[0]; ++i) {
           const std::array<int, 3> p{i, j, k};
           const auto q = ul(index(b, p));
@@ -150,6 +152,8 @@ BlockHalos::BlockHalos(const grid::Grid& grid, int width) : width_(width) {
           if (pinch) pinched_points_[q] = 1;
           if (s != static_cast<long>(q)) source_[q] = s;
         }
+      }
+    }
   }
   for (std::size_t q = 0; q < size_; ++q) {
     if (carries[q] && source_[q] < 0) unknown_[q] = static_cast<long>(unknowns_++);
@@ -225,9 +229,10 @@ long BlockHalos::index(int b, const std::array<int, 3>& p_in) const {
   const Box& box = boxes_[uz(b)];
   const auto p = box.wrap(p_in);
   if (!box.stored(p)) return -1;
-  const auto i = static_cast<std::size_t>(p[0] + box.lo[0]);
-  const auto j = static_cast<std::size_t>(p[1] + box.lo[1]);
-  const auto k = static_cast<std::size_t>(p[2] + box.lo[2]);
+  const int si = p[0] + box.lo[0], sj = p[1] + box.lo[1], sk = p[2] + box.lo[2];  // >= 0: stored
+  const auto i = static_cast<std::size_t>(si);
+  const auto j = static_cast<std::size_t>(sj);
+  const auto k = static_cast<std::size_t>(sk);
   const auto n0 = static_cast<std::size_t>(box.n(0)), n1 = static_cast<std::size_t>(box.n(1));
   return static_cast<long>(box.offset + i + n0 * (j + n1 * k));
 }

@@ -26,9 +26,10 @@ SurfaceNodes plate(int nu, int nv, double x0, double y0, double lx, double ly, d
   SurfaceNodes s;
   s.nu = nu;
   s.nv = nv;
-  for (int j = 0; j < nv; ++j)
+  for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < nu; ++i)
       s.x.emplace_back(x0 + lx * i / (nu - 1), y0 + ly * j / (nv - 1), z0);
+  }
   s.p.assign(s.x.size(), 0.0);
   return s;
 }
@@ -132,8 +133,10 @@ TEST(SurfaceLoads, CellWeightsShareAnOverlappedSurface) {
   b.p.assign(b.x.size(), 1.0);
   std::vector<double> wa(8, 1.0), wb(8, 1.0);
   for (int j = 0; j < 2; ++j) {
-    for (int i = 2; i < 4; ++i) wa[static_cast<std::size_t>(i + 4 * j)] = 0.5;
-    for (int i = 0; i < 2; ++i) wb[static_cast<std::size_t>(i + 4 * j)] = 0.5;
+    for (int i = 2; i < 4; ++i)
+      wa[static_cast<std::size_t>(i) + 4 * static_cast<std::size_t>(j)] = 0.5;
+    for (int i = 0; i < 2; ++i)
+      wb[static_cast<std::size_t>(i) + 4 * static_cast<std::size_t>(j)] = 0.5;
   }
   Loads l = integrate(a, 1, Eigen::Vector3d::Zero(), wa);
   l += integrate(b, 1, Eigen::Vector3d::Zero(), wb);

@@ -278,7 +278,7 @@ TEST(Assembly, RigidGroupKeepsItsInternalConnectivity) {
   EXPECT_EQ(first.stats.group_cache_hits, 0u);
   expect_consistent(views(), first, 2);
   const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.17, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  for (grid::Block* b : {&cyl, &wake})
+  for (grid::Block* b : {&cyl, &wake}) {
     for (std::size_t p = 0; p < b->size(); ++p) {
       const Eigen::Vector3d x = rot * Eigen::Vector3d(b->x()[p], b->y()[p], b->z()[p]) +
                                 Eigen::Vector3d(0.21, -0.13, 0.0);
@@ -286,6 +286,7 @@ TEST(Assembly, RigidGroupKeepsItsInternalConnectivity) {
       b->y()[p] = x.y();
       b->z()[p] = x.z();
     }
+  }
   const Connectivity moved = assembler.assemble(views());
   EXPECT_EQ(moved.stats.group_cache_hits, 2u);  // cyl -> wake and wake -> cyl reused
   EXPECT_EQ(moved.stats.orphans, 0u) << moved.summary();
