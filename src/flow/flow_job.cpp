@@ -30,6 +30,7 @@
 #include "flow/cavity_check.hpp"
 #include "flow/flow_config.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/force_history.hpp"
 #include "flow/overset_report.hpp"
 #include "flow/turbulence_model.hpp"
 #include "flow/wall_distribution.hpp"
@@ -224,7 +225,7 @@ class FlowJob : public Job {
       shown.insert(shown.end(), {{"du", change}, {"CFL", r.cfl}});
       progress.update(r.step, r.time, shown);
       if (spec_.forces.enabled && r.step % spec_.forces.interval == 0)
-        record_forces(forces_csv.get(), r);
+        forces_.record(*solver_, grid_, forces_csv.get(), r);
       if (spec_.output_interval > 0 && r.step % spec_.output_interval == 0) write_fields(vtk.get());
       if (spec_.checkpoint_interval > 0 && r.step % spec_.checkpoint_interval == 0)
         write_checkpoint(checkpoints);
@@ -251,7 +252,7 @@ class FlowJob : public Job {
     ctx.summary.set("points", static_cast<double>(solver_->layout().global_unknowns()), "-",
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
-    if (spec_.forces.enabled) report_forces(ctx);
+    if (spec_.forces.enabled) forces_.report(ctx, *solver_, grid_);  // collective
     if (bodies) bodies->report(ctx.summary, *body_);
     if (solver_->overset().any()) fringe_.report(ctx.summary, *solver_);
     if (turbulence_) turbulence_->report(ctx.summary);  // collective
@@ -291,10 +292,10 @@ class FlowJob : public Job {
     solver_->save(ck);
     if (body_) body_->save(ck);
     if (turbulence_) turbulence_->save(ck);
-    ck.put("job/force_t", {history_t_.size()}, history_t_);
+    ck.put("job/force_t", {forces_.times().size()}, forces_.times());
     std::vector<double> f;
-    for (const Eigen::Vector3d& v : history_f_) f.insert(f.end(), {v.x(), v.y(), v.z()});
-    ck.put("job/force_f", {history_f_.size(), 3}, std::move(f));
+    for (const Eigen::Vector3d& v : forces_.forces()) f.insert(f.end(), {v.x(), v.y(), v.z()});
+    ck.put("job/force_f", {forces_.forces().size(), 3}, std::move(f));
     io::write_checkpoint(folder, ck, {.keep_last = spec_.checkpoint_keep});
   }
 
@@ -323,11 +324,12 @@ class FlowJob : public Job {
     if (body_) body_->restore(*ck);  // first: the solver places the grid at the body's pose
     solver_->restore(*ck);
     if (turbulence_) turbulence_->restore(*ck);
-    history_t_ = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
-    const auto& f = ck->reals("job/force_f", {history_t_.size(), 3});
-    history_f_.clear();
-    for (std::size_t k = 0; k < history_t_.size(); ++k)
-      history_f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+    std::vector<double> times = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
+    const auto& f = ck->reals("job/force_f", {times.size(), 3});
+    std::vector<Eigen::Vector3d> forces;
+    for (std::size_t k = 0; k < times.size(); ++k)
+      forces.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+    forces_.restore(std::move(times), std::move(forces));
     if (writer_) {
       for (const char* csv : {"residuals.csv", "forces.csv", "bodies.csv"})
         io::cut_history(ctx.output / csv, solver_->steps());
@@ -429,179 +431,10 @@ class FlowJob : public Job {
     vtk->write(solver_->time(), placed, fields);
   }
 
-  /// Force coefficient scale rho V^2 A / 2 (0 without a reference area).
-  double force_scale() const {
-    const ForcesSpec& f = spec_.forces;
-    return 0.5 * f.loads.rho * f.reference_velocity * f.reference_velocity * f.reference_area;
-  }
-
-  /// Collective (the loads are summed over the ranks); `csv` is null on ranks that write no files.
-  void record_forces(io::CsvWriter* csv, const StepReport& r) {
-    const forces::Loads l = wall_loads(*solver_, grid_, spec_.forces.loads);
-    std::vector<double> row{static_cast<double>(r.step), r.time};
-    for (const Eigen::Vector3d* v :
-         {&l.pressure_force, &l.pressure_moment, &l.viscous_force, &l.viscous_moment})
-      row.insert(row.end(), {v->x(), v->y(), v->z()});
-    const double q = force_scale();
-    const Eigen::Vector3d f = l.force();
-    for (int c = 0; c < 3; ++c) row.push_back(q > 0.0 ? f[c] / q : 0.0);
-    if (csv) csv->row(row);
-    history_t_.push_back(r.time);
-    history_f_.push_back(f);
-    last_loads_ = l;
-  }
-
-  void report_forces(RunContext& ctx) {
-    if (history_t_.empty()) return;
-    const forces::Loads& l = last_loads_;
-    const char* axes[] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) {
-      ctx.summary.set(fmt::format("force_{}", axes[c]), l.force()[c], "N",
-                      "force of the fluid on the chosen walls, last evaluation");
-      ctx.summary.set(fmt::format("moment_{}", axes[c]), l.moment()[c], "N m",
-                      "moment about the centre, last evaluation");
-    }
-    ctx.summary.set("wetted_area", l.area, "m^2", "area of the chosen walls");
-    // Time-weighted means over the averaging window (the transient left out).
-    const std::size_t half = second_half();
-    Eigen::Vector3d mean = history_f_.back();
-    if (half + 1 < history_f_.size()) {
-      mean.setZero();
-      for (std::size_t n = half; n + 1 < history_f_.size(); ++n)
-        mean += 0.5 * (history_t_[n + 1] - history_t_[n]) * (history_f_[n] + history_f_[n + 1]);
-      mean /= history_t_.back() - history_t_[half];
-    }
-    const double q = force_scale();
-    if (q > 0.0) {
-      for (int c = 0; c < 3; ++c) {
-        ctx.summary.set(fmt::format("mean_C{}", axes[c]), mean[c] / q, "-",
-                        "force coefficient, time mean over the averaging window");
-      }
-    }
-    if (q > 0.0) {
-      for (int c = 0; c < 3; ++c) {
-        ctx.summary.set(fmt::format("last_C{}", axes[c]), l.force()[c] / q, "-",
-                        "force coefficient, last evaluation (a steady run's result)");
-      }
-    }
-    const ForcesSpec& fs = spec_.forces;
-    if (q > 0.0 && fs.drag_direction.norm() > 0.0) {
-      for (const auto& [name, v] : {std::pair{"last", l.force()}, std::pair{"mean", mean}}) {
-        const char* when = name[0] == 'l' ? "last evaluation" : "mean over the averaging window";
-        ctx.summary.set(fmt::format("{}_Cd", name), fs.drag_direction.dot(v) / q, "-",
-                        fmt::format("drag coefficient (along drag_direction), {}", when));
-        ctx.summary.set(fmt::format("{}_Cl", name), fs.lift_direction.dot(v) / q, "-",
-                        fmt::format("lift coefficient (along lift_direction), {}", when));
-      }
-    }
-    report_wall_distribution(ctx);
-    if (q > 0.0) report_shedding(ctx, q);
-    io::Panel panel;
-    panel.title = "Force on the walls";
-    panel.xlabel = "t [s]";
-    panel.ylabel = q > 0.0 ? "force coefficient" : "force [N]";
-    for (int c = 0; c < 3; ++c) {
-      io::Series s;
-      s.label = q > 0.0 ? fmt::format("C{}", axes[c]) : fmt::format("F{}", axes[c]);
-      s.x = history_t_;
-      for (const Eigen::Vector3d& f : history_f_) s.y.push_back(q > 0.0 ? f[c] / q : f[c]);
-      panel.series.push_back(std::move(s));
-    }
-    // The averaging window alone: a start-up transient would squash the periodic part.
-    const std::size_t from = second_half();
-    io::Panel window = panel;
-    window.title = fmt::format("Averaging window (t >= {:.4g} s)",
-                               history_t_[std::min(from, history_t_.size() - 1)]);
-    for (io::Series& s : window.series) {
-      s.x.erase(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(from));
-      s.y.erase(s.y.begin(), s.y.begin() + static_cast<std::ptrdiff_t>(from));
-    }
-    std::vector<io::Panel> panels{panel};
-    if (from > 0 && from + 1 < history_t_.size()) panels.push_back(std::move(window));
-    if (writer_) io::plot_png(ctx.output / "forces.png", panels, "carena flow: wall forces");
-  }
-
-  /// The pressure and skin-friction coefficients along the walls (wall_distribution.csv, a
-  /// plot), and the skin friction at the chosen stations. Collective.
-  void report_wall_distribution(RunContext& ctx) {
-    const auto samples = wall_samples(*solver_, grid_, spec_.forces.loads);
-    if (!writer_ || samples.empty()) return;
-    const ForcesSpec& f = spec_.forces;
-    const double q = 0.5 * f.loads.rho * f.reference_velocity * f.reference_velocity;
-    write_wall_distribution(ctx.output, samples, q);
-    for (const double xs : f.cf_stations) {
-      const auto at = wall_station(samples, xs);  // setup() checked the grid as built
-      if (!at) {                                  // a moving grid has carried the wall away from it
-        log().warn(
-            "forces: x = {} m lies on none of the chosen walls' first grid line now; its "
-            "skin friction is not reported",
-            xs);
-        continue;
-      }
-      const WallSample &sa = samples[at->first], &sb = samples[at->first + 1];
-      const double w = at->second;
-      ctx.summary.set(fmt::format("cf_at_x_{}", xs),
-                      (1.0 - w) * skin_friction(sa, q) + w * skin_friction(sb, q), "-",
-                      fmt::format("skin friction at x = {} m (patch '{}')", xs, sa.patch));
-    }
-  }
-
-  /// First sample of the averaging window: from [flow.forces] average_from, or the second half
-  /// of the simulated time spanned by the force history.
-  std::size_t second_half() const {
-    const double mid = spec_.forces.average_from > 0.0
-                           ? spec_.forces.average_from
-                           : 0.5 * (history_t_.front() + history_t_.back());
-    return static_cast<std::size_t>(std::lower_bound(history_t_.begin(), history_t_.end(), mid) -
-                                    history_t_.begin());
-  }
-
-  /// Periodic shedding over the averaging window (the transient left out).
-  void report_shedding(RunContext& ctx, double q) {
-    const std::size_t half = second_half();
-    std::vector<double> t, cd, cl;
-    for (std::size_t n = half; n < history_f_.size(); ++n) {
-      t.push_back(history_t_[n]);
-      cd.push_back(history_f_[n].x() / q);
-      cl.push_back(history_f_[n].y() / q);
-    }
-    const ForcesSpec& f = spec_.forces;
-    const auto s = forces::analyse_shedding(t, cd, cl, f.reference_length, f.reference_velocity);
-    if (!s) {
-      return log().info(
-          "forces: no periodic side force in the averaging window (3 upward "
-          "crossings of its mean are needed for a Strouhal number)");
-    }
-    // round-off crossings of a steady side force (an airfoil at 0 degrees) are no shedding
-    const double scale = std::max(std::abs(s->mean_drag), std::abs(cl.back()));
-    if (s->lift_amplitude < 1e-4 * scale) {
-      return log().info("forces: steady side force (amplitude {:.1e} of {:.3g})", s->lift_amplitude,
-                        scale);
-    }
-    // noise about a steady side force crosses its mean at irregular intervals a few samples
-    // apart; shedding repeats over many
-    if (!s->regular()) {
-      return log().info(
-          "forces: the side force crosses its mean at irregular or unresolved intervals ({} "
-          "cycles of {:.3g} to {:.3g} s, the shortest over {} samples; amplitude {:.1e}): no "
-          "periodic shedding, no Strouhal number",
-          s->cycles, s->shortest_period, s->longest_period, s->fewest_samples, s->lift_amplitude);
-    }
-    ctx.summary.set("strouhal", s->strouhal, "-", "f L / V from the side-force period");
-    ctx.summary.set("shedding_period", s->period, "s", "period of the side force");
-    ctx.summary.set("mean_drag_coefficient", s->mean_drag, "-", "mean Cx over whole cycles");
-    ctx.summary.set("lift_amplitude", s->lift_amplitude, "-", "half the peak-to-peak Cy");
-    ctx.summary.set("shedding_cycles", s->cycles, "-", "whole cycles the figures are taken over");
-    log().info("forces: St = {:.4f}, mean Cx = {:.4f}, Cy amplitude = {:.4f} over {} cycles",
-               s->strouhal, s->mean_drag, s->lift_amplitude, s->cycles);
-  }
-
   FlowCaseSpec spec_;
   parallel::Decomposition decomposition_;
   bool writer_ = true;
-  std::vector<double> history_t_;
-  std::vector<Eigen::Vector3d> history_f_;
-  forces::Loads last_loads_;
+  ForceHistory forces_{spec_.forces};  ///< [flow.forces]
   grid::Grid grid_;
   std::unique_ptr<FlowSolver> solver_;
   std::shared_ptr<BodyCoupling> body_;  ///< [flow.body]: the blocks moved by the loads
