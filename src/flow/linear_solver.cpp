@@ -266,6 +266,12 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);
   r.converged = reason > 0;
+  if (reason == KSP_DIVERGED_ITS && (++unconverged_ == 1 || unconverged_ % 100 == 0)) {
+    log().warn(
+        "linear solver '{}': stopped at its {} iterations short of its tolerance (rtol {:.1e}, "
+        "residual norm {:.3e}); {} such solve(s) so far (max_iterations of its solver section)",
+        name_, its, rtol, r.residual, unconverged_);
+  }
   if (reason < 0 && reason != KSP_DIVERGED_ITS) {
     const char* why = "";
     KSPGetConvergedReasonString(s.ksp, &why);

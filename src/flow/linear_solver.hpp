@@ -76,6 +76,9 @@ class LinearSolver {
   const std::string& name() const { return name_; }
   /// Solves that BiCGStab broke down in and GMRES took over (from the same initial guess).
   long breakdowns() const { return breakdowns_; }
+  /// Solves that stopped at max_iterations short of their tolerance (each returns its iterate,
+  /// unconverged; the first and every hundredth are logged as warnings).
+  long unconverged() const { return unconverged_; }
 
  private:
   struct Impl;
@@ -85,6 +88,7 @@ class LinearSolver {
   const std::vector<long>* extra_ = nullptr;
   std::unique_ptr<Impl> impl_;
   long breakdowns_ = 0;
+  long unconverged_ = 0;
 };
 
 }  // namespace carena::flow

@@ -6,8 +6,10 @@
 #include "core/error.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/linear_solver.hpp"
 #include "flow/projection.hpp"
 #include "flow/scalar_transport.hpp"
+#include "flow/sparse_rows.hpp"
 #include "mms_solution.hpp"
 
 namespace carena::flow {
@@ -45,6 +47,41 @@ FlowSettings channel_settings() {
 // Plane Poiseuille flow driven by a uniform momentum source G between walls at y = 0 and 1,
 // periodic in x and z: u = G y (1 - y) / (2 nu). Second-order differences are exact for the
 // parabola on a uniform grid, so the steady state matches to solver tolerance.
+// A solve that reaches max_iterations short of its tolerance returns its iterate marked
+// unconverged and is counted (and logged); with room to converge it is not.
+TEST(LinearSolverLimits, AStopAtTheIterationLimitIsCountedAndMarkedUnconverged) {
+  const std::size_t n = 60;
+  SparseRows a(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    a.begin_row(r);
+    if (r == 0 || r + 1 == n) {
+      a.add(static_cast<long>(r), 1.0);
+      continue;
+    }
+    a.add(static_cast<long>(r) - 1, -1.0);
+    a.add(static_cast<long>(r), 2.0);
+    a.add(static_cast<long>(r) + 1, -1.0);
+  }
+  a.finish();
+  std::vector<double> b(n, 1.0);
+  for (const int limit : {2, 500}) {
+    LinearSolverSettings s;
+    s.ksp = "gmres";
+    s.pc = "jacobi";
+    s.rtol = 1e-12;
+    s.max_iterations = limit;
+    LinearSolver solver("limits", s);
+    solver.set_matrix(a);
+    std::vector<double> x(n, 0.0);
+    const LinearSolveResult r = solver.solve(b, x);
+    EXPECT_EQ(r.converged, limit == 500) << limit;
+    EXPECT_EQ(solver.unconverged(), limit == 500 ? 0 : 1) << limit;
+    if (limit == 2) {
+      EXPECT_EQ(r.iterations, 2);
+    }
+  }
+}
+
 TEST(FlowSolver, PoiseuilleFromMomentumSourceIsExact) {
   const grid::Block block = channel({6, 17, 2});
   const BoundaryCondition wall = channel_walls();
