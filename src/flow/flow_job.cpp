@@ -34,13 +34,11 @@
 #include "flow/overset_report.hpp"
 #include "flow/turbulence_model.hpp"
 #include "flow/wall_distribution.hpp"
-#include "forces/shedding.hpp"
 #include "grid/grid_case.hpp"
 #include "grid/split.hpp"
 #include "io/checkpoint.hpp"
 #include "io/checkpoint_folder.hpp"
 #include "io/csv_writer.hpp"
-#include "io/plot.hpp"
 #include "io/vtk_writer.hpp"
 #include "parallel/decompose.hpp"
 
@@ -292,10 +290,7 @@ class FlowJob : public Job {
     solver_->save(ck);
     if (body_) body_->save(ck);
     if (turbulence_) turbulence_->save(ck);
-    ck.put("job/force_t", {forces_.times().size()}, forces_.times());
-    std::vector<double> f;
-    for (const Eigen::Vector3d& v : forces_.forces()) f.insert(f.end(), {v.x(), v.y(), v.z()});
-    ck.put("job/force_f", {forces_.forces().size(), 3}, std::move(f));
+    forces_.save(ck);
     io::write_checkpoint(folder, ck, {.keep_last = spec_.checkpoint_keep});
   }
 
@@ -324,12 +319,7 @@ class FlowJob : public Job {
     if (body_) body_->restore(*ck);  // first: the solver places the grid at the body's pose
     solver_->restore(*ck);
     if (turbulence_) turbulence_->restore(*ck);
-    std::vector<double> times = ck->reals("job/force_t", {ck->array("job/force_t").shape[0]});
-    const auto& f = ck->reals("job/force_f", {times.size(), 3});
-    std::vector<Eigen::Vector3d> forces;
-    for (std::size_t k = 0; k < times.size(); ++k)
-      forces.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
-    forces_.restore(std::move(times), std::move(forces));
+    forces_.restore(*ck);
     if (writer_) {
       for (const char* csv : {"residuals.csv", "forces.csv", "bodies.csv"})
         io::cut_history(ctx.output / csv, solver_->steps());

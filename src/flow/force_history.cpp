@@ -14,10 +14,25 @@
 #include "flow/wall_loads.hpp"
 #include "forces/shedding.hpp"
 #include "grid/block.hpp"
+#include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/plot.hpp"
 
 namespace carena::flow {
+
+void ForceHistory::save(io::Checkpoint& checkpoint) const {
+  checkpoint.put("job/force_t", {t_.size()}, t_);
+  std::vector<double> f;
+  for (const Eigen::Vector3d& v : f_) f.insert(f.end(), {v.x(), v.y(), v.z()});
+  checkpoint.put("job/force_f", {f_.size(), 3}, std::move(f));
+}
+
+void ForceHistory::restore(const io::Checkpoint& checkpoint) {
+  t_ = checkpoint.reals("job/force_t", {checkpoint.array("job/force_t").shape[0]});
+  const auto& f = checkpoint.reals("job/force_f", {t_.size(), 3});
+  f_.clear();
+  for (std::size_t k = 0; k < t_.size(); ++k) f_.emplace_back(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+}
 
 double ForceHistory::scale() const {
   const ForcesSpec& f = *spec_;

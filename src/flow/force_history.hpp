@@ -12,8 +12,9 @@
 #include "forces/surface_loads.hpp"
 
 namespace carena::io {
+class Checkpoint;
 class CsvWriter;
-}
+}  // namespace carena::io
 namespace carena::grid {
 struct Grid;
 }
@@ -35,13 +36,9 @@ class ForceHistory {
   /// Collective.
   void report(RunContext& ctx, const FlowSolver& solver, const grid::Grid& grid) const;
 
-  /// For checkpoints: the evaluation times and forces so far, and their restoration.
-  const std::vector<double>& times() const { return t_; }
-  const std::vector<Eigen::Vector3d>& forces() const { return f_; }
-  void restore(std::vector<double> t, std::vector<Eigen::Vector3d> f) {
-    t_ = std::move(t);
-    f_ = std::move(f);
-  }
+  /// The evaluation times and forces so far, in a checkpoint (job/force_t, job/force_f).
+  void save(io::Checkpoint& checkpoint) const;
+  void restore(const io::Checkpoint& checkpoint);
 
  private:
   /// Force coefficient scale rho V^2 A / 2 (0 without a reference area).
