@@ -457,14 +457,17 @@ StepReport FlowSolver::step(double dt_limit) {
   }
   // Land on the end without a sliver: the rest in one step when it is at most one step (to the
   // round-off that adding up the steps leaves, 1e-10 of the end time), two equal steps when it
-  // is less than two. A rest equal to dt to round-off (1e-12 of the end time, the end test of
-  // a run) keeps dt itself, so that a run stopped at t_end and resumed steps as the
-  // uninterrupted run (found 2026-12-18; an older rule also split the last step in two where
-  // the sum of the steps had drifted past dt).
+  // is less than two (by more than that round-off). A rest equal to dt to round-off (1e-12 of
+  // the end time, the end test of a run) keeps dt itself, and so does a rest equal to 2 dt to
+  // round-off, so that a run stopped at t_end and resumed steps as the uninterrupted run (found
+  // 2026-12-18; an older rule also split the last step in two where the sum of the steps had
+  // drifted past dt; until 2026-12-24 a rest of 2 dt less round-off was split in two equal
+  // steps, 0.04999999999999993 where the run to a later end took 0.05).
   const double rest = dt_limit - dt, end = time_ + dt_limit;
-  if (rest <= std::max(1e-9 * dt, 1e-10 * end)) {
+  const double slack = std::max(1e-9 * dt, 1e-10 * end);
+  if (rest <= slack) {
     if (std::abs(rest) > 1e-12 * end) dt = dt_limit;
-  } else if (dt_limit < 2.0 * dt) {
+  } else if (rest < dt - slack) {
     dt = 0.5 * dt_limit;
   }
   if (!(dt > 0.0))

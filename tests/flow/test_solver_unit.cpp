@@ -186,6 +186,32 @@ TEST(ScalarTransport, ConstantIsKeptAndMissingConditionsAreNamed) {
 // A stage's reported residual joins the convergence test of the outer iterations: one that
 // stays above the tolerance holds every step to max_outer, one that reports 0 leaves the count
 // the momentum residual alone gives.
+// A run stopped at t_end = 1 and continued to 2 takes the same steps, to the last bit, as the
+// run to 2: the rest before the stop is 2 dt less the round-off of adding up the steps (about
+// 1e-16), which must not be split into two equal steps of 0.04999999999999993 where the longer
+// run takes 0.05 (the 2-rank resumed cavity's residuals differed in their tenth digit).
+TEST(FlowSolver, ARunStoppedAtItsEndAndContinuedTakesTheSameSteps) {
+  const grid::Block block = channel({6, 9, 2});
+  FlowSettings s = channel_settings();
+  s.dt = 0.05;
+  s.max_outer = 2;
+  const auto times = [&](const std::vector<double>& ends) {
+    FlowSolver f(block, {channel_walls()}, s);
+    f.set_initial({}, {}, 0.0);
+    std::vector<double> t;
+    for (double end : ends) {
+      while (f.time() < end * (1.0 - 1e-12)) t.push_back(f.step(end - f.time()).time);
+    }
+    return t;
+  };
+  const std::vector<double> whole = times({2.0}), stopped = times({1.0, 2.0});
+  ASSERT_EQ(whole.size(), 40U);
+  ASSERT_EQ(stopped.size(), whole.size());
+  for (std::size_t k = 0; k < whole.size(); ++k)
+    EXPECT_EQ(stopped[k], whole[k]) << "step " << k + 1;
+  EXPECT_NEAR(whole.back(), 2.0, 1e-12);  // the sum of the steps: the end to round-off
+}
+
 TEST(FlowSolver, ReportedResidualsHoldTheOuterIterations) {
   const grid::Block block = channel({6, 17, 2});
   FlowSettings s = channel_settings();

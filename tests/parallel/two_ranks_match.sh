@@ -4,7 +4,8 @@
 # lid velocity. Tight linear-solver tolerances, so that what is compared is the discretization
 # and the parallel exchange, not two solver stopping points.
 # Then the 2-rank run stopped at t = 1 (checkpoints of each rank's blocks) and resumed with
-# --resume to t = 2 must reproduce the uninterrupted 2-rank run to the last digit written.
+# --resume to t = 2 must reproduce the uninterrupted 2-rank run bit for bit (the fields) and to
+# the last digit written (centrelines, residuals).
 # usage: two_ranks_match.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
@@ -22,7 +23,12 @@ common=(--overwrite --set flow.t_end=2 --set "flow.grid.points=[33, 33, 2]"
   >> "$out.resumed.log" 2>&1
 cmp "$out/two/centrelines.csv" "$out/resumed/centrelines.csv"
 cmp <(tail -n 1 "$out/two/residuals.csv") <(tail -n 1 "$out/resumed/residuals.csv")
-echo "resumed on 2 ranks: the uninterrupted run's centrelines and last residuals"
+# the final fields (float64 in the VTK files) bit for bit: the uninterrupted run writes them
+# as its first output, the resumed one as its second
+for f in "$out"/two/fields_000000/*.vts; do
+  cmp "$f" "$out/resumed/fields_000001/$(basename "$f")"
+done
+echo "resumed on 2 ranks: the uninterrupted run's centrelines, last residuals and final fields"
 python3 - "$out/one" "$out/two" <<'PY'
 import csv, json, sys
 one, two = sys.argv[1], sys.argv[2]
