@@ -240,6 +240,13 @@ std::size_t Layout::block_index(const grid::Block& block, std::size_t idx) const
   return block.index(p[0], p[1], p[2]);
 }
 
+std::vector<char> Layout::sent_to_other_ranks() const {
+  std::vector<char> sent(size_, 0);
+  for (const Peer& peer : peers_)
+    for (std::size_t q : peer.send) sent[q] = 1;
+  return sent;
+}
+
 void Layout::exchange(std::vector<double>& field) const {
   if (field.size() != size_) {
     throw Error(fmt::format("halo exchange: a field of {} values, the layout stores {}",

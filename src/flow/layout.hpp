@@ -212,6 +212,9 @@ class Layout {
   bool has_copies() const { return !copies_.empty() || !peers_.empty(); }
   /// Sets every copy to its owner's value (the halo exchange).
   void exchange(std::vector<double>& field) const;
+  /// Per stored point: 1 where another rank holds a copy of it (its value is sent in
+  /// exchange()), else 0.
+  std::vector<char> sent_to_other_ranks() const;
 
  private:
   struct Box {

@@ -95,6 +95,8 @@ class OversetRows {
   /// Other ranks' points that the rows here take as donors, as their global unknowns: column
   /// stored points + k of the implicit systems is remote_unknowns()[k] (empty on one rank).
   const std::vector<long>& remote_unknowns() const { return remote_.unknown; }
+  /// The stored points here that other ranks' rows take as donors.
+  const std::vector<std::size_t>& sent_donors() const { return remote_.send; }
   /// The columns the rows may reference: the layout's stored points, then the remote donors.
   std::size_t columns() const { return stored_ + remote_.unknown.size(); }
   /// phi (one value per stored point) followed by the remote donors' values: the vector that

@@ -15,11 +15,12 @@ std::size_t uz(long v) {
 }  // namespace
 
 Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
-                       LinearSolverSettings settings, bool conservative)
+                       LinearSolverSettings settings, bool conservative, bool full_system)
     : geo_(geometry),
       bcs_(boundaries),
       solver_("pressure", std::move(settings)),
-      conservative_(conservative) {
+      conservative_(conservative),
+      full_system_(full_system) {
   dp_.assign(geo_.layout().size(), 0.0);
   solver_.set_layout(geo_.layout());
   // Without a boundary that fixes the pressure, the correction's interior equations form a
@@ -217,7 +218,89 @@ void Projection::build_matrix() {
     }
   }
   matrix_.finish();
+  if (!full_system_) eliminate_boundary_rows();
   solver_.set_matrix(matrix_);
+}
+
+void Projection::eliminate_boundary_rows() {
+  const Layout& lay = geo_.layout();
+  const std::size_t n = lay.size();
+  const OversetRows* overset = bcs_.overset();
+  constexpr long kKept = -2, kZero = -1;
+  // what each owned boundary point's row says its p' is: the stored point it follows, or 0
+  std::vector<long> follows(n, kKept);
+  std::vector<char> shared = lay.sent_to_other_ranks();
+  if (overset != nullptr) {
+    for (std::size_t q : overset->sent_donors()) shared[q] = 1;
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q) || !bcs_.is_boundary(q) || bcs_.replaced(q) || shared[q] != 0) continue;
+    const auto& bp = bcs_.point_at(q);
+    if (bp.pressure != PressureCondition::Neumann) {
+      follows[q] = kZero;
+      continue;
+    }
+    const long m = lay.neighbour(lay.ijk(q), bp.direction, bp.inward);
+    if (m >= 0 && !lay.empty(uz(m))) follows[q] = m;
+  }
+  // The owned point that stands for column c (c itself, or the owner of a copy on this rank).
+  const long first = lay.first_unknown();
+  const auto owner = [&](long c) -> long {
+    if (lay.owned(uz(c))) return c;
+    const long u = lay.unknown(uz(c)) - first;
+    if (u < 0 || u >= static_cast<long>(lay.unknowns())) return -1;  // another rank's
+    return static_cast<long>(lay.owned_points()[uz(u)]);
+  };
+  // Each column's final stand-in: followed through eliminated points (an edge point follows a
+  // face point, which follows an interior one) to a kept column or to 0. A chain that does not
+  // end within a few steps keeps its first point's row, and the resolution starts again.
+  std::vector<long> column(n);
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t c = 0; c < n; ++c) {
+      long at = static_cast<long>(c);
+      int hops = 0;
+      for (; hops < 8 && at >= 0; ++hops) {
+        const long o = lay.empty(uz(at)) ? -1 : owner(at);
+        if (o < 0 || follows[uz(o)] == kKept) break;
+        at = follows[uz(o)];
+      }
+      if (hops == 8) {
+        follows[uz(owner(static_cast<long>(c)))] = kKept;
+        again = true;
+        break;
+      }
+      column[c] = at;
+    }
+  }
+  eliminated_.clear();
+  SparseRows reduced;
+  const auto& ptr = matrix_.ptr();
+  const auto& cols = matrix_.cols();
+  const auto& values = matrix_.values();
+  reduced.reset(n, overset != nullptr ? overset->columns() : n);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (!lay.owned(q)) continue;
+    reduced.begin_row(q);
+    if (follows[q] != kKept) {
+      reduced.add(static_cast<long>(q), 1.0);
+      eliminated_.emplace_back(q, column[q]);
+      continue;
+    }
+    for (auto k = static_cast<std::size_t>(ptr[q]); k < static_cast<std::size_t>(ptr[q + 1]); ++k) {
+      const auto c = static_cast<std::size_t>(cols[k]);
+      const long to = c < n ? column[c] : static_cast<long>(c);
+      if (to != kZero) reduced.add(to, values[k]);
+    }
+  }
+  reduced.finish();
+  matrix_ = std::move(reduced);
+}
+
+void Projection::restore_eliminated(std::vector<double>& dp) const {
+  if (eliminated_.empty()) return;
+  for (const auto& [q, to] : eliminated_) dp[q] = to >= 0 ? dp[uz(to)] : 0.0;
+  geo_.layout().exchange(dp);
 }
 
 Projection::Face Projection::face_kind(std::size_t m) const {
@@ -498,6 +581,7 @@ LinearSolveResult Projection::project(std::array<std::vector<double>, 3>& u, std
   if (pinned_ >= 0) rhs[uz(pinned_)] = 0.0;
   std::fill(dp_.begin(), dp_.end(), 0.0);
   const auto result = solver_.solve(rhs, dp_, intermediate);
+  restore_eliminated(dp_);
   for (std::size_t q = 0; q < n; ++q) {
     if (!lay.owned(q) || !bcs_.solved(q)) continue;
     const Eigen::Vector3d v = nodal_gradient(dp_, q);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "flow/boundary.hpp"
@@ -61,9 +62,10 @@ struct FringeRelaxation {
 class Projection {
  public:
   /// `conservative`: the overset inner fringe faces carry fixed, mass-balanced fluxes
-  /// (OversetSettings::conservative).
+  /// (OversetSettings::conservative). `full_system`: keep the boundary points' rows in the p'
+  /// system (eliminate_boundary_rows not applied; the same correction, for comparison).
   Projection(const Geometry& geometry, const BoundaryMap& boundaries, LinearSolverSettings settings,
-             bool conservative = false);
+             bool conservative = false, bool full_system = false);
 
   /// Continuity residual sum_d (U_face+ - U_face-) at every interior point (0 elsewhere), with the
   /// momentum-interpolated face fluxes of (u, p) and factor a; the overset fringes' mass balance
@@ -142,6 +144,18 @@ class Projection {
   /// b^d(m) . (w1 grad p(n1) + w2 grad p(n2)) at an open boundary point m.
   double extrapolated_gradient(const std::vector<double>& p, std::size_t m, int d) const;
   void build_matrix();
+  /// Takes the boundary points' rows out of the coupled system (build_matrix ends with it): a
+  /// Neumann point's row p'_b = p'_n (n its inward neighbour) and a Dirichlet point's p'_b = 0
+  /// become identity rows with p'_b = 0 in the solve, every column that references b moves to
+  /// the point its value follows (or is dropped: p' = 0), and p'_b is set from it after the
+  /// solve (restore_eliminated). The same system, solved the same; but BoomerAMG coarsens the
+  /// one-sided [1, -1] rows into its coarse operators: on the cubic cavity of bench/flow its
+  /// operator complexity fell from 7.7 to 3.2 and the pressure iterations from 5 to 4
+  /// (docs/numerics.md, Cost). Kept as they were: points that another rank holds a copy of or
+  /// takes as an overset donor (their rows there reference them), and chains that do not end.
+  void eliminate_boundary_rows();
+  /// p' at the eliminated boundary points from the points they follow (then the halo exchange).
+  void restore_eliminated(std::vector<double>& dp) const;
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
   /// What the flux through the face half a cell inward of boundary point m (face direction d,
   /// m = q + s e_d) has beyond m's velocity through the face metrics: from continuity, at m
@@ -158,8 +172,12 @@ class Projection {
   LinearSolver solver_;
   std::vector<double> dp_;
   std::vector<char> closed_loop_;  ///< per boundary point (find_closed_loops)
+  /// The owned boundary points taken out of the system, each with the stored point whose p' it
+  /// takes (-1: p' = 0); eliminate_boundary_rows.
+  std::vector<std::pair<std::size_t, long>> eliminated_;
   long pinned_ = -1;
   bool conservative_ = false;
+  bool full_system_ = false;
   bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
 };
