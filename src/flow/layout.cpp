@@ -43,7 +43,10 @@ void Layout::add_box(const grid::Block& block, const std::array<int, 3>& lo,
     }
   }
   std::array<std::size_t, 3> total{};
-  for (std::size_t d = 0; d < 3; ++d) total[d] = static_cast<std::size_t>(x.n[d] + lo[d] + hi[d]);
+  for (std::size_t d = 0; d < 3; ++d) {
+    total[d] = static_cast<std::size_t>(x.n[d]) + static_cast<std::size_t>(lo[d]) +
+               static_cast<std::size_t>(hi[d]);
+  }
   x.stride = {1, total[0], total[0] * total[1]};
   x.size = total[0] * total[1] * total[2];
   x.offset = size_;
@@ -63,9 +66,10 @@ Layout::Layout(const grid::Grid& grid, const Distribution& dist) : comm_(dist.co
   const auto nblocks = grid.blocks.size();
   std::vector<int> rank_of(nblocks, rank_);
   if (!dist.rank_of_block.empty()) {
-    if (dist.rank_of_block.size() != nblocks)
+    if (dist.rank_of_block.size() != nblocks) {
       throw Error(fmt::format("layout: a distribution of {} blocks for a grid of {}",
                               dist.rank_of_block.size(), nblocks));
+    }
     rank_of = dist.rank_of_block;
     for (int r : rank_of) {
       if (r < 0 || r >= ranks_)
