@@ -206,16 +206,31 @@ std::vector<Errors> skewed_errors(const std::vector<int>& sizes, bool two_blocks
     const double dt = 0.05 * 8.0 / (n - 1);
     e.push_back(
         errors(m, *run(m, n, dt, 0.2, 0.0, 0.0, two_blocks, faces), 3, faces == Faces::Neumann));
-    std::printf("%s, faces %s, n = %d dt = %.4f: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",
-                two_blocks ? "2 blocks" : "1 block",
-                faces == Faces::Imposed ? "u and p imposed" : "u and dp/dn imposed", n, dt,
-                e.back().u_l2, e.back().u_inf, e.back().p_l2, e.back().p_inf);
+    const Errors& r = e.back();
+    std::printf(
+        "%s, faces %s, n = %d dt = %.4f: u L2 %.3e Linf %.3e at (%.3f %.3f %.3f)  p L2 %.3e "
+        "Linf %.3e at (%.3f %.3f %.3f)\n",
+        two_blocks ? "2 blocks" : "1 block",
+        faces == Faces::Imposed ? "u and p imposed" : "u and dp/dn imposed", n, dt, r.u_l2, r.u_inf,
+        r.u_inf_at[0], r.u_inf_at[1], r.u_inf_at[2], r.p_l2, r.p_inf, r.p_inf_at[0], r.p_inf_at[1],
+        r.p_inf_at[2]);
   }
   return e;
 }
 
 std::vector<int> skewed_sizes() {
-  // Short form (CI): 13^3, 17^3, 21^3 points; full form: 9^3, 17^3, 33^3.
+  // Short form (CI): 13^3, 17^3, 21^3 points; full form: 9^3, 17^3, 33^3; CARENA_MMS_SIZES
+  // (comma-separated point counts per direction, e.g. 17,33,65) for a study of one's own.
+  if (const char* v = std::getenv("CARENA_MMS_SIZES")) {
+    std::vector<int> sizes;
+    for (const char* c = v; *c != '\0';) {
+      char* end = nullptr;
+      sizes.push_back(static_cast<int>(std::strtol(c, &end, 10)));
+      c = *end == ',' ? end + 1 : end;
+      if (end == c && *c != '\0') break;
+    }
+    if (sizes.size() >= 2) return sizes;
+  }
   return full() ? std::vector<int>{9, 17, 33} : std::vector<int>{13, 17, 21};
 }
 
@@ -232,18 +247,65 @@ TEST(FlowMms, SpaceOrderOnTwoBlockGrid) {
 }
 
 // The skewed-grid study with the conditions real boundaries use: the velocity imposed and the
-// exact normal pressure derivative (Neumann, the walls' and inflows' kind), the pressure level
-// free. Not run by default (run with --gtest_also_run_disabled_tests): it does not reach the
-// orders asked. Measured 2026-12-18, 9 -> 17 -> 33: velocity L2 1.73, 1.88, Linf 1.37, 1.90;
-// pressure L2 1.64, 1.84, Linf 1.65, 1.12. The largest pressure errors sit at the first interior
-// points next to the block's edges and corners (the wall-bounded 2D solution shows the same
-// corner effect, docs/numerics.md); the boundary values themselves are third order
-// (FlowSolver.NeumannPressureIsThirdOrderAtObliqueBoundaries).
-TEST(FlowMms, DISABLED_SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
-  const auto sizes = skewed_sizes();
-  const auto e = skewed_errors(sizes, false, Faces::Neumann);
-  expect_space_order(sizes, e);
-  EXPECT_GE(pressure_linf_order(sizes, e), 1.8);
+// exact normal pressure derivative (Neumann, the walls' and inflows' kind) on every face, the
+// pressure level free, on one block and on two (the second turned in index space). Every face
+// line ends at edges of the same condition, so the faces next to the boundary take the
+// trapezoidal half-face flux (Projection::find_closed_loops) up to the edges and corners; with
+// the Taylor step there (before 2026-12-24) the first plane's continuity truncation was O(h) and
+// the pressure Linf order on 9 -> 17 -> 33 fell to 1.12 (velocity Linf 1.37, 1.90), the
+// largest errors next to the block's edges and corners. Measured 2026-12-24 (one block):
+//   13 -> 17 -> 21 (short form): velocity L2 1.95, 1.97, Linf 1.78, 1.86; pressure L2 1.84,
+//   1.89, Linf 1.67, 1.74;
+//   17 -> 33 -> 65 (full form): velocity L2 1.98, 2.00, Linf 1.90, 1.96; pressure L2 1.92, 1.96,
+//   Linf 1.79, 1.88.
+// The Linf orders approach 2 from below as the grids refine (the largest errors at the first
+// points next to an edge), so the orders asked for are asserted on the full form's finest pair;
+// the short form asserts the L2 orders and, for the Linf orders, the pre-asymptotic values it
+// measures less a margin (1.8 for the velocity, 1.65 for the pressure): with the Taylor step
+// at the edges the short form gave velocity L2 1.85, Linf 1.79, pressure L2 1.81, Linf 1.18 on
+// its finest pair (measured 2026-12-24), which fails the velocity orders and the pressure Linf
+// band.
+void expect_neumann_orders(const std::vector<int>& sizes, const std::vector<Errors>& e) {
+  const std::size_t g = e.size() - 1;
+  const double r = std::log(static_cast<double>(sizes[g] - 1) / (sizes[g - 1] - 1));
+  const auto order = [&](double Errors::*f) { return std::log(e[g - 1].*f / e[g].*f) / r; };
+  const double u_l2 = order(&Errors::u_l2), u_inf = order(&Errors::u_inf);
+  const double p_l2 = order(&Errors::p_l2), p_inf = order(&Errors::p_inf);
+  std::printf("finest pair %d -> %d: u L2 %.2f Linf %.2f  p L2 %.2f Linf %.2f\n", sizes[g - 1],
+              sizes[g], u_l2, u_inf, p_l2, p_inf);
+  EXPECT_GE(u_l2, 1.9);
+  EXPECT_GE(p_l2, 1.8);
+  EXPECT_GE(u_inf, full() ? 1.9 : 1.8);
+  EXPECT_GE(p_inf, full() ? 1.8 : 1.65);
+}
+
+std::vector<int> neumann_sizes() {
+  if (std::getenv("CARENA_MMS_SIZES") != nullptr) return skewed_sizes();
+  return full() ? std::vector<int>{17, 33, 65} : std::vector<int>{13, 17, 21};
+}
+
+TEST(FlowMms, SpaceOrderOnSkewedGridWithNeumannPressureFaces) {
+  const auto sizes = neumann_sizes();
+  expect_neumann_orders(sizes, skewed_errors(sizes, false, Faces::Neumann));
+}
+
+// The same on two blocks, the second turned: a face line crosses the interface into another
+// index direction, and its trapezoidal rule is decided for the whole line (the grid's ends are
+// in the other block), so the two grids carry the same discretization: the errors of the
+// one-block study (measured 2026-12-24 on 13^3: relative differences below 8e-12; with the rule
+// decided within each block, the interface ending every line there, 1e-2 to 0.27).
+TEST(FlowMms, NeumannPressureFacesOnTwoBlocksAsOnOne) {
+  const std::vector<int> sizes{13};
+  const Errors one = skewed_errors(sizes, false, Faces::Neumann)[0];
+  const Errors two = skewed_errors(sizes, true, Faces::Neumann)[0];
+  const auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+  std::printf("2 blocks against 1: u L2 %.2e, Linf %.2e, p L2 %.2e, Linf %.2e apart\n",
+              rel(two.u_l2, one.u_l2), rel(two.u_inf, one.u_inf), rel(two.p_l2, one.p_l2),
+              rel(two.p_inf, one.p_inf));
+  EXPECT_LT(rel(two.u_l2, one.u_l2), 1e-9);
+  EXPECT_LT(rel(two.u_inf, one.u_inf), 1e-9);
+  EXPECT_LT(rel(two.p_l2, one.p_l2), 1e-9);
+  EXPECT_LT(rel(two.p_inf, one.p_inf), 1e-9);
 }
 
 // The skewed-grid study without the edges and corners where two faces meet: a skewed, stretched
@@ -428,6 +490,7 @@ TEST(FlowMms, TimeOrder) {
   const std::vector<double> dts{0.2, 0.1, 0.05, 0.025};
   // One Rhie-Chow coefficient for all four runs: the spatial operator is then the same and its
   // error cancels from the differences.
+  s.reserve(dts.size());
   for (double dt : dts) s.push_back(run(m, n, dt, t_end, dts.front()));
   const std::vector<double> diff = successive_differences(s);
   for (std::size_t g = 1; g < diff.size(); ++g) {
@@ -449,6 +512,7 @@ TEST(FlowMms, TimeOrderWithCflControlledSteps) {
   const double t_end = 0.8;
   std::vector<std::unique_ptr<FlowSolver>> s;
   const std::vector<double> cfls{1.6, 0.8, 0.4, 0.2};
+  s.reserve(cfls.size());
   for (double c : cfls) s.push_back(run(m, n, 1.0, t_end, 0.2, c));
   const std::vector<double> diff = successive_differences(s);
   for (const auto& r : s) EXPECT_NEAR(r->time(), t_end, 1e-12);
