@@ -84,15 +84,17 @@ double Projection::half_face_shift(const std::array<std::vector<double>, 3>& u,
   // The face between q = m - s e_d and the boundary point m lies half a cell inward of m; the
   // normal flux there differs from m's by -s/2 dF_d/dxi_d, and continuity gives
   // dF_d/dxi_d = -sum_t dF_t/dxi_t (the divergence along the boundary's tangential directions).
-  // Along a tangential direction t in which m's line closes on itself under one condition
-  // (periodic, find_closed_loops: an O-grid's wall around the body), that divergence is
+  // Along a tangential direction t in which m's whole line is of one condition, closed on itself
+  // or ending at edges of that condition (find_closed_loops: an O-grid's wall around the body;
+  // a manufactured velocity on every face), that divergence is
   // integrated over the cell from m to q by the trapezoidal rule, (D_t(m) + D_t(q)) / 2: the
   // face's flux then carries the error +(h^2/8) d2F/dxi2 of every interior face (the mean of
   // two nodal fluxes), and the first continuity cell is second order. Along any other direction
   // the Taylor step from m alone, D_t(m): its error -(h^2/8) d2F/dxi2 leaves the first cell an
   // O(h) truncation, but its sum along the face telescopes to the boundary's own velocities at
-  // the line's ends, where q's would leave an eighth of the tangential flux at each end (a wall
-  // meeting an inflow: a net flux through the closed boundary; docs/numerics.md). D_t(q) reads
+  // the line's ends, where q's would leave an eighth of the tangential flux at each end where
+  // the velocity jumps (a wall meeting an inflow: a net flux through the closed boundary;
+  // docs/numerics.md). D_t(q) reads
   // the first row's velocities, which the p' matrix leaves out (the face counts as fixed there):
   // the outer iterations make it up. Written with u - u_m, so that a uniform velocity adds
   // nothing (the discrete GCL and Galilean invariance stay exact).

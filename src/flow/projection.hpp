@@ -159,9 +159,9 @@ class Projection {
   double contravariant(const std::array<std::vector<double>, 3>& u, int d, std::size_t q) const;
   /// What the flux through the face half a cell inward of boundary point m (face direction d,
   /// m = q + s e_d) has beyond m's velocity through the face metrics: from continuity, at m
-  /// alone, or (along a periodic tangential direction) averaged over m and q.
-  /// closed_loop_ (bit t of each boundary point's entry): its line along the periodic
-  /// tangential direction t is one condition all round.
+  /// alone, or (along a line that find_closed_loops marks) averaged over m and q.
+  /// closed_loop_ (bit t of each boundary point's entry): its whole line along tangential
+  /// direction t is of one condition, closed on itself or ending at edges of that condition.
   void find_closed_loops();
   double half_face_shift(const std::array<std::vector<double>, 3>& u,
                          const std::array<std::vector<double>, 3>& flux_at, std::size_t m, int d,
