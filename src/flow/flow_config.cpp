@@ -140,16 +140,39 @@ const bool declared = [] {
         .add(KeySpec::integer("max_iterations", 200, "iterations at most").range(1, 100000));
     if (p) {
       section
-          .add(KeySpec::string("amg_coarsening", "",
-                               "BoomerAMG coarsening (\"\": hypre's default, Falgout); HMIS "
-                               "with ext+i suits 2D grids (cylinder: 5 instead of 6 iterations) "
-                               "but not 3D ones (cubic cavity: 9 to 13 instead of 5)")
+          .add(KeySpec::string("amg_coarsening", "HMIS",
+                               "BoomerAMG coarsening (\"\": hypre's default, Falgout)")
                    .choices({"", "CLJP", "Ruge-Stueben", "modifiedRuge-Stueben", "Falgout", "PMIS",
                              "HMIS"}))
-          .add(KeySpec::string("amg_interpolation", "",
+          .add(KeySpec::string("amg_interpolation", "ext+i",
                                "BoomerAMG interpolation (\"\": hypre's default, classical)")
                    .choices({"", "classical", "direct", "multipass", "multipass-wts", "ext+i",
-                             "ext+i-cc", "standard", "standard-wts", "FF", "FF1"}));
+                             "ext+i-cc", "standard", "standard-wts", "FF", "FF1"}))
+          .add(KeySpec::integer("amg_max_interpolation", -1,
+                                "BoomerAMG interpolation entries per row at most (P_max; 0: no "
+                                "limit; -1: 4 on grids without overset patches, 0 with them)")
+                   .range(-1, 100))
+          .add(KeySpec::integer("amg_aggressive_levels", -1,
+                                "BoomerAMG levels of aggressive coarsening from the finest "
+                                "(agg_nl; 0: none; -1: 1 on 3D grids without overset patches, "
+                                "0 on 2D grids and with overset patches): on 3D grids one level "
+                                "holds the operator "
+                                "complexity near 1.5 to 1.8 where it grows with the grid "
+                                "without (3.2 to 4.6 at hypre's defaults); overset "
+                                "interpolation rows can break GMRES down with it")
+                   .range(-1, 25))
+          .add(KeySpec::integer("amg_aggressive_paths", 2,
+                                "paths of strong connections that make a link strong on the "
+                                "aggressive levels (agg_num_paths)")
+                   .range(1, 10))
+          .add(KeySpec::string("amg_smoother", "auto",
+                               "BoomerAMG hybrid Gauss-Seidel: one-way (forward on the way "
+                               "down, backward on the way up: a symmetric V-cycle), "
+                               "symmetric (forward and backward both ways: PETSc's default, "
+                               "twice the smoothing work; it converges where overset "
+                               "interpolation rows stall the one-way V-cycle) or auto "
+                               "(one-way on grids without overset patches, symmetric with them)")
+                   .choices({"auto", "one-way", "symmetric"}));
       section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",
                                 "relative tolerance of the outer iterations before the last (their "
                                 "correction is superseded; 0: rtol for every one)")
@@ -273,6 +296,10 @@ LinearSolverSettings solver_settings(const Section& s) {
   if (s.schema().find("amg_coarsening")) {
     out.amg_coarsening = s.string("amg_coarsening");
     out.amg_interpolation = s.string("amg_interpolation");
+    out.amg_max_interpolation = s.integer32("amg_max_interpolation");
+    out.amg_aggressive_levels = s.integer32("amg_aggressive_levels");
+    out.amg_aggressive_paths = s.integer32("amg_aggressive_paths");
+    out.amg_smoother = s.string("amg_smoother");
   }
   out.max_iterations = s.integer32("max_iterations");
   return out;

@@ -50,6 +50,17 @@ PetscErrorCode destroy_convergence(void* ctx) {
 
 }  // namespace
 
+LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregular_rows,
+                                      bool two_dimensional) {
+  if (settings.amg_max_interpolation < 0) settings.amg_max_interpolation = irregular_rows ? 0 : 4;
+  if (settings.amg_aggressive_levels < 0) {
+    settings.amg_aggressive_levels = irregular_rows || two_dimensional ? 0 : 1;
+  }
+  if (settings.amg_smoother == "auto")
+    settings.amg_smoother = irregular_rows ? "symmetric" : "one-way";
+  return settings;
+}
+
 struct LinearSolver::Impl {
   Mat a = nullptr;
   Vec b = nullptr, x = nullptr;
@@ -61,6 +72,19 @@ struct LinearSolver::Impl {
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
     : name_(std::move(name)), settings_(std::move(settings)), impl_(std::make_unique<Impl>()) {
+  const std::string& smoother = settings_.amg_smoother;
+  if (!smoother.empty() && smoother != "symmetric" && smoother != "one-way") {
+    throw Error("linear solver '" + name_ + "': amg_smoother '" + smoother +
+                "' is neither symmetric nor one-way (\"auto\" is made by with_amg_choices)");
+  }
+  if (settings_.amg_aggressive_levels < 0) {
+    throw Error("linear solver '" + name_ +
+                "': amg_aggressive_levels -1 (\"auto\") is made by with_amg_choices");
+  }
+  if (settings_.amg_max_interpolation < 0) {
+    throw Error("linear solver '" + name_ +
+                "': amg_max_interpolation -1 (\"auto\") is made by with_amg_choices");
+  }
   PetscSession::ensure();
 }
 
@@ -152,17 +176,30 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     // setter for them), for this solver only: set unless the user gave them, read, removed.
     std::vector<std::string> set_here;
     if (settings_.pc == "hypre" && settings_.hypre == "boomeramg") {
-      const std::pair<const char*, const std::string*> amg[] = {
-          {"pc_hypre_boomeramg_coarsen_type", &settings_.amg_coarsening},
-          {"pc_hypre_boomeramg_interp_type", &settings_.amg_interpolation}};
+      const auto& a = settings_;
+      std::string down, up;
+      if (a.amg_smoother == "symmetric") {
+        down = up = "symmetric-SOR/Jacobi";
+      } else if (a.amg_smoother == "one-way") {
+        down = "SOR/Jacobi";
+        up = "backward-SOR/Jacobi";
+      }
+      const std::pair<const char*, std::string> amg[] = {
+          {"pc_hypre_boomeramg_coarsen_type", a.amg_coarsening},
+          {"pc_hypre_boomeramg_interp_type", a.amg_interpolation},
+          {"pc_hypre_boomeramg_P_max", std::to_string(a.amg_max_interpolation)},
+          {"pc_hypre_boomeramg_agg_nl", std::to_string(a.amg_aggressive_levels)},
+          {"pc_hypre_boomeramg_agg_num_paths", std::to_string(a.amg_aggressive_paths)},
+          {"pc_hypre_boomeramg_relax_type_down", down},
+          {"pc_hypre_boomeramg_relax_type_up", up}};
       for (const auto& [key, value] : amg) {
-        if (value->empty()) continue;
+        if (value.empty()) continue;
         const std::string option = "-" + name_ + "_" + key;
         PetscBool given = PETSC_FALSE;
         petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &given),
                     "PetscOptionsHasName");
         if (given) continue;
-        petsc_check(PetscOptionsSetValue(nullptr, option.c_str(), value->c_str()),
+        petsc_check(PetscOptionsSetValue(nullptr, option.c_str(), value.c_str()),
                     "PetscOptionsSetValue");
         set_here.push_back(option);
       }

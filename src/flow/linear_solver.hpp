@@ -25,9 +25,34 @@ struct LinearSolverSettings {
   double rtol_intermediate = 0.0;
   /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: hypre's
   /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence.
-  std::string amg_coarsening;
-  std::string amg_interpolation;
+  std::string amg_coarsening{};
+  std::string amg_interpolation{};
+  /// BoomerAMG's largest number of interpolation entries per row (P_max; 0: no limit; -1,
+  /// "auto": resolved by with_amg_choices).
+  int amg_max_interpolation = 0;
+  /// Levels of aggressive coarsening from the finest (agg_nl; 0: none; -1, "auto": left to
+  /// the system's owner, resolved by with_amg_choices) and the paths of strong connection that
+  /// make a point's link to a coarse point strong there (agg_num_paths).
+  int amg_aggressive_levels = 0;
+  int amg_aggressive_paths = 1;
+  /// "symmetric": the hybrid Gauss-Seidel sweeps forward and back on the way down and again
+  /// on the way up (PETSc's default); "one-way": forward down, backward up (the V-cycle stays
+  /// symmetric at half the smoothing work); "auto": as amg_aggressive_levels = -1; empty:
+  /// PETSc's default.
+  std::string amg_smoother{};
 };
+
+/// `settings` with its "auto" BoomerAMG choices made: the system's matrix has rows that are
+/// neither symmetric nor diagonally dominant (`irregular_rows`: overset interpolation rows) or
+/// not, on a grid that is two-dimensional (one plane thick) or not. Without such rows,
+/// interpolation truncated to 4 entries a row, the one-way smoother and, on 3D grids, one level
+/// of aggressive coarsening (on the 2D cylinder it takes 9 iterations where 6 do without, and
+/// the coarse levels of a 5-point stencil stay sparse anyway); with them, hypre's and PETSc's
+/// defaults (on the overset flat plate the one-way smoother stalls the pressure solves at 200
+/// iterations where the symmetric one takes 75, and aggressive coarsening breaks GMRES down;
+/// docs/numerics.md, cost).
+LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregular_rows,
+                                      bool two_dimensional = false);
 
 /// A solve that failed (not one that ran out of iterations, which returns unconverged).
 class LinearSolveError : public NumericalError {

@@ -6,19 +6,34 @@
 #include <cmath>
 #include <limits>
 
+#include "flow/petsc_session.hpp"
+
 namespace carena::flow {
 
 namespace {
 std::size_t uz(long v) {
   return static_cast<std::size_t>(v);
 }
+/// Every block of the grid, on every rank, one stored plane thick in some periodic direction
+/// (a 2D grid). Collective.
+bool two_dimensional(const Layout& lay) {
+  PetscSession::ensure();  // MPI (called before the pressure solver is made, which does too)
+  int all = 1;
+  for (int b = 0; b < lay.blocks(); ++b) {
+    if (!lay.flat(b, 0) && !lay.flat(b, 1) && !lay.flat(b, 2)) all = 0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &all, 1, MPI_INT, MPI_MIN, lay.comm());
+  return all == 1;
+}
+
 }  // namespace
 
 Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
                        LinearSolverSettings settings, bool conservative, bool full_system)
     : geo_(geometry),
       bcs_(boundaries),
-      solver_("pressure", std::move(settings)),
+      solver_("pressure", with_amg_choices(std::move(settings), boundaries.overset() != nullptr,
+                                           two_dimensional(geometry.layout()))),
       conservative_(conservative),
       full_system_(full_system) {
   dp_.assign(geo_.layout().size(), 0.0);

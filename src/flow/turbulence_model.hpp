@@ -28,7 +28,7 @@ struct TurbulenceSpec {
   double viscosity_ratio = 0.1;                           ///< free-stream nu_t / nu
   Eigen::Vector3d freestream = Eigen::Vector3d::UnitX();  ///< U_inf [m/s]
   ConvectionScheme scheme = ConvectionScheme::FirstOrderUpwind;  ///< of the model's equations
-  LinearSolverSettings solver{"bcgs", "bjacobi", "boomeramg", 1e-8, 1e-14, 200, 0.0, "", ""};
+  LinearSolverSettings solver{.ksp = "bcgs", .pc = "bjacobi", .max_iterations = 200};
 };
 
 class TurbulenceModel {

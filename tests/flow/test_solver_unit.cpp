@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "flow/box_grid.hpp"
@@ -81,6 +84,125 @@ TEST(LinearSolverLimits, AStopAtTheIterationLimitIsCountedAndMarkedUnconverged) 
     EXPECT_EQ(solver.unconverged(), limit == 500 ? 0 : 1) << limit;
     if (limit == 2) {
       EXPECT_EQ(r.iterations, 2);
+    }
+  }
+}
+
+/// The 7-point Laplacian on n^3 points with identity rows on the boundary.
+SparseRows cube_laplacian(int n) {
+  const auto at = [n](int i, int j, int k) {
+    return static_cast<long>(i) + static_cast<long>(n) * (j + static_cast<long>(n) * k);
+  };
+  SparseRows a(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) *
+               static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        a.begin_row(static_cast<std::size_t>(at(i, j, k)));
+        if (i == 0 || j == 0 || k == 0 || i == n - 1 || j == n - 1 || k == n - 1) {
+          a.add(at(i, j, k), 1.0);
+          continue;
+        }
+        a.add(at(i, j, k), 6.0);
+        for (const long m : {at(i - 1, j, k), at(i + 1, j, k), at(i, j - 1, k), at(i, j + 1, k),
+                             at(i, j, k - 1), at(i, j, k + 1)}) {
+          a.add(m, -1.0);
+        }
+      }
+    }
+  }
+  a.finish();
+  return a;
+}
+
+/// The final residual norm of a solve of a x = 1 from 0 (a fingerprint of the preconditioner:
+/// the same settings give it to the last bit, any other V-cycle another value).
+double amg_residual(const SparseRows& a, const LinearSolverSettings& s) {
+  LinearSolver solver("pressure", s);
+  solver.set_matrix(a);
+  std::vector<double> b(a.rows(), 1.0), x(a.rows(), 0.0);
+  const LinearSolveResult r = solver.solve(b, x);
+  EXPECT_TRUE(r.converged);
+  return r.residual;
+}
+
+// The BoomerAMG choices of a solver's settings reach hypre (the solve of a 3D Laplacian ends
+// on another residual with them) and stay that solver's own (a solver with the defaults set up
+// after it ends on the defaults' residual again, to the bit). "auto" resolves by the rows the
+// system has.
+TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
+  const SparseRows a = cube_laplacian(24);
+  LinearSolverSettings plain;
+  plain.ksp = "gmres";
+  plain.pc = "hypre";
+  plain.rtol = 1e-8;
+  LinearSolverSettings tuned = plain;
+  tuned.amg_coarsening = "HMIS";
+  tuned.amg_interpolation = "ext+i";
+  tuned.amg_max_interpolation = 4;
+  tuned.amg_aggressive_levels = 1;
+  tuned.amg_aggressive_paths = 2;
+  tuned.amg_smoother = "one-way";
+  const double defaults = amg_residual(a, plain);
+  EXPECT_NE(amg_residual(a, tuned), defaults);
+  EXPECT_EQ(amg_residual(a, plain), defaults);
+  // each choice alone changes the count as well
+  LinearSolverSettings smoother = plain;
+  smoother.amg_smoother = "one-way";
+  EXPECT_NE(amg_residual(a, smoother), defaults);
+  for (const int levels : {0, 1}) {  // aggressive coarsening alone, its paths alone
+    LinearSolverSettings aggressive = plain;
+    aggressive.amg_aggressive_levels = 1 - levels;
+    aggressive.amg_aggressive_paths = 1 + levels;
+    EXPECT_EQ(amg_residual(a, aggressive) != defaults, levels == 0) << levels;
+  }
+  LinearSolverSettings truncated = plain;
+  truncated.amg_max_interpolation = 4;
+  EXPECT_NE(amg_residual(a, truncated), defaults);
+  LinearSolverSettings symmetric = plain;
+  symmetric.amg_smoother = "symmetric";  // PETSc's default, named
+  EXPECT_EQ(amg_residual(a, symmetric), defaults);
+
+  LinearSolverSettings automatic = tuned;
+  automatic.amg_max_interpolation = -1;
+  automatic.amg_aggressive_levels = -1;
+  automatic.amg_smoother = "auto";
+  const LinearSolverSettings regular = with_amg_choices(automatic, false);
+  EXPECT_EQ(regular.amg_max_interpolation, 4);
+  EXPECT_EQ(regular.amg_aggressive_levels, 1);
+  EXPECT_EQ(regular.amg_smoother, "one-way");
+  const LinearSolverSettings flat = with_amg_choices(automatic, false, true);
+  EXPECT_EQ(flat.amg_max_interpolation, 4);
+  EXPECT_EQ(flat.amg_aggressive_levels, 0);
+  EXPECT_EQ(flat.amg_smoother, "one-way");
+  const LinearSolverSettings overset = with_amg_choices(automatic, true);
+  EXPECT_EQ(overset.amg_max_interpolation, 0);
+  EXPECT_EQ(overset.amg_aggressive_levels, 0);
+  EXPECT_EQ(overset.amg_smoother, "symmetric");
+  const LinearSolverSettings kept = with_amg_choices(tuned, true);  // chosen ones stay
+  EXPECT_EQ(kept.amg_max_interpolation, 4);
+  EXPECT_EQ(kept.amg_aggressive_levels, 1);
+  EXPECT_EQ(kept.amg_smoother, "one-way");
+
+  // unresolved or unknown choices are errors that name them
+  struct Bad {
+    int max_interpolation, levels;
+    const char* smoother;
+    const char* named;
+  };
+  for (const Bad& b : {Bad{-1, 1, "one-way", "amg_max_interpolation"},
+                       Bad{4, -1, "one-way", "amg_aggressive_levels"},
+                       Bad{4, 1, "auto", "amg_smoother"}, Bad{4, 1, "forward", "amg_smoother"}}) {
+    LinearSolverSettings bad = tuned;
+    bad.amg_max_interpolation = b.max_interpolation;
+    bad.amg_aggressive_levels = b.levels;
+    bad.amg_smoother = b.smoother;
+    try {
+      LinearSolver solver("pressure", bad);
+      ADD_FAILURE() << b.named << ": no error";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(b.named), std::string::npos) << what;
     }
   }
 }
