@@ -381,7 +381,7 @@ FlowCaseSpec read_flow_config(Case& config) {
     bc.kind = grid::boundary_kind_from_string(b.string("kind"));
     const auto v = b.reals("velocity");
     const Eigen::Vector3d vel(v[0], v[1], v[2]);
-    bc.velocity = [vel](const Eigen::Vector3d&, double) { return vel; };
+    bc.velocity = [vel](const Eigen::Vector3d&, double) { return Eigen::Vector3d(vel); };
     const double pv = b.real("pressure_value");
     bc.pressure = [pv](const Eigen::Vector3d&, double) { return pv; };
     const std::string pc = b.string("pressure");
