@@ -141,11 +141,11 @@ const bool declared = [] {
     if (p) {
       section
           .add(KeySpec::string("amg_coarsening", "HMIS",
-                               "BoomerAMG coarsening (\"\": hypre's default, Falgout)")
+                               "BoomerAMG coarsening (\"\": PETSc's default, Falgout)")
                    .choices({"", "CLJP", "Ruge-Stueben", "modifiedRuge-Stueben", "Falgout", "PMIS",
                              "HMIS"}))
           .add(KeySpec::string("amg_interpolation", "ext+i",
-                               "BoomerAMG interpolation (\"\": hypre's default, classical)")
+                               "BoomerAMG interpolation (\"\": PETSc's default, classical)")
                    .choices({"", "classical", "direct", "multipass", "multipass-wts", "ext+i",
                              "ext+i-cc", "standard", "standard-wts", "FF", "FF1"}))
           .add(KeySpec::integer("amg_max_interpolation", -1,
@@ -158,7 +158,7 @@ const bool declared = [] {
                                 "0 on 2D grids and with overset patches): on 3D grids one level "
                                 "holds the operator "
                                 "complexity near 1.5 to 1.8 where it grows with the grid "
-                                "without (3.2 to 4.6 at hypre's defaults); overset "
+                                "without (3.2 to 4.6 at PETSc's defaults); overset "
                                 "interpolation rows can break GMRES down with it")
                    .range(-1, 25))
           .add(KeySpec::integer("amg_aggressive_paths", 2,

@@ -192,18 +192,32 @@ void LinearSolver::set_matrix(const SparseRows& m) {
           {"pc_hypre_boomeramg_agg_num_paths", std::to_string(a.amg_aggressive_paths)},
           {"pc_hypre_boomeramg_relax_type_down", down},
           {"pc_hypre_boomeramg_relax_type_up", up}};
+      const auto given = [&](const std::string& option) {
+        PetscBool has = PETSC_FALSE;
+        petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &has),
+                    "PetscOptionsHasName");
+        return has == PETSC_TRUE;
+      };
+      const std::string prefix = "-" + name_ + "_";
+      // a user's relax_type_all is given for both directions (PETSc reads down and up after it)
+      const bool all_given = given(prefix + "pc_hypre_boomeramg_relax_type_all");
       for (const auto& [key, value] : amg) {
         if (value.empty()) continue;
-        const std::string option = "-" + name_ + "_" + key;
-        PetscBool given = PETSC_FALSE;
-        petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &given),
-                    "PetscOptionsHasName");
-        if (given) continue;
+        const std::string option = prefix + key;
+        if (given(option)) continue;
+        if (all_given && option.find("relax_type_") != std::string::npos) continue;
         petsc_check(PetscOptionsSetValue(nullptr, option.c_str(), value.c_str()),
                     "PetscOptionsSetValue");
         set_here.push_back(option);
       }
     }
+    // The options set here are this solver's only: cleared however the set-up ends.
+    struct Clear {
+      const std::vector<std::string>& options;
+      ~Clear() {
+        for (const auto& option : options) PetscOptionsClearValue(nullptr, option.c_str());
+      }
+    } clear{set_here};
     petsc_check(KSPSetFromOptions(s.ksp), "KSPSetFromOptions");
     // Wrap the test the options left (PETSc's default, with any -..._ksp_converged_* options
     // it took); a test the options replaced stays as it is.
@@ -222,9 +236,6 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     } else {
       petsc_check(KSPSetConvergenceTest(s.ksp, test, test_ctx, test_destroy),
                   "KSPSetConvergenceTest");
-    }
-    for (const auto& option : set_here) {
-      petsc_check(PetscOptionsClearValue(nullptr, option.c_str()), "PetscOptionsClearValue");
     }
     PetscReal held = 0.0;
     petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, nullptr), "KSPGetTolerances");

@@ -23,8 +23,9 @@ struct LinearSolverSettings {
   /// Relative tolerance of the solves that a later one supersedes (the pressure correction of
   /// an outer iteration that is not the last of its step); 0: rtol for every solve.
   double rtol_intermediate = 0.0;
-  /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: hypre's
-  /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence.
+  /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: PETSc's
+  /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence
+  /// (relax_type_all over both smoother directions).
   std::string amg_coarsening{};
   std::string amg_interpolation{};
   /// BoomerAMG's largest number of interpolation entries per row (P_max; 0: no limit; -1,
@@ -47,7 +48,7 @@ struct LinearSolverSettings {
 /// not, on a grid that is two-dimensional (one plane thick) or not. Without such rows,
 /// interpolation truncated to 4 entries a row, the one-way smoother and, on 3D grids, one level
 /// of aggressive coarsening (on the 2D cylinder it takes 9 iterations where 6 do without, and
-/// the coarse levels of a 5-point stencil stay sparse anyway); with them, hypre's and PETSc's
+/// the coarse levels of a 5-point stencil stay sparse anyway); with them, PETSc's BoomerAMG
 /// defaults (on the overset flat plate the one-way smoother stalls the pressure solves at 200
 /// iterations where the symmetric one takes 75, and aggressive coarsening breaks GMRES down;
 /// docs/numerics.md, cost).

@@ -1,5 +1,6 @@
 // Unit tests of the flow solver on problems with exact discrete solutions.
 #include <gtest/gtest.h>
+#include <petscsys.h>
 
 #include <cmath>
 #include <string>
@@ -126,10 +127,24 @@ double amg_residual(const SparseRows& a, const LinearSolverSettings& s) {
   return r.residual;
 }
 
-// The BoomerAMG choices of a solver's settings reach hypre (the solve of a 3D Laplacian ends
-// on another residual with them) and stay that solver's own (a solver with the defaults set up
-// after it ends on the defaults' residual again, to the bit). "auto" resolves by the rows the
-// system has.
+/// amg_residual with PETSc options set by hand for it (as a user's PETSC_OPTIONS would be).
+double amg_residual_with_options(const SparseRows& a, const LinearSolverSettings& s,
+                                 const std::vector<std::pair<std::string, std::string>>& options) {
+  for (const auto& [key, value] : options) {
+    PetscOptionsSetValue(nullptr, ("-pressure_pc_hypre_boomeramg_" + key).c_str(), value.c_str());
+  }
+  const double r = amg_residual(a, s);
+  for (const auto& [key, value] : options) {
+    PetscOptionsClearValue(nullptr, ("-pressure_pc_hypre_boomeramg_" + key).c_str());
+  }
+  return r;
+}
+
+// The BoomerAMG choices of a solver's settings reach hypre as the PETSc options they name (the
+// solve of a 3D Laplacian ends on the residual those options give by hand, to the bit, and on
+// another one without them), options a user gives win over them, and they stay that solver's
+// own (a solver with the defaults set up after it ends on the defaults' residual again). "auto"
+// resolves by the rows the system has.
 TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   const SparseRows a = cube_laplacian(24);
   LinearSolverSettings plain;
@@ -144,21 +159,41 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   tuned.amg_aggressive_paths = 2;
   tuned.amg_smoother = "one-way";
   const double defaults = amg_residual(a, plain);
-  EXPECT_NE(amg_residual(a, tuned), defaults);
+  const double chosen = amg_residual(a, tuned);
+  EXPECT_NE(chosen, defaults);
   EXPECT_EQ(amg_residual(a, plain), defaults);
-  // each choice alone changes the count as well
-  LinearSolverSettings smoother = plain;
-  smoother.amg_smoother = "one-way";
-  EXPECT_NE(amg_residual(a, smoother), defaults);
-  for (const int levels : {0, 1}) {  // aggressive coarsening alone, its paths alone
-    LinearSolverSettings aggressive = plain;
-    aggressive.amg_aggressive_levels = 1 - levels;
-    aggressive.amg_aggressive_paths = 1 + levels;
-    EXPECT_EQ(amg_residual(a, aggressive) != defaults, levels == 0) << levels;
+  const std::vector<std::pair<std::string, std::string>> by_hand = {
+      {"coarsen_type", "HMIS"},
+      {"interp_type", "ext+i"},
+      {"P_max", "4"},
+      {"agg_nl", "1"},
+      {"agg_num_paths", "2"},
+      {"relax_type_down", "SOR/Jacobi"},
+      {"relax_type_up", "backward-SOR/Jacobi"}};
+  EXPECT_EQ(amg_residual_with_options(a, plain, by_hand), chosen);
+  // each option of the set counts (leaving any one out changes the solve), so each one reaches
+  // hypre under its name: the smoother's down and up sweeps and the aggressive paths included
+  for (std::size_t k = 0; k < by_hand.size(); ++k) {
+    auto fewer = by_hand;
+    fewer.erase(fewer.begin() + static_cast<long>(k));
+    EXPECT_NE(amg_residual_with_options(a, plain, fewer), chosen) << by_hand[k].first;
   }
-  LinearSolverSettings truncated = plain;
-  truncated.amg_max_interpolation = 4;
-  EXPECT_NE(amg_residual(a, truncated), defaults);
+  // a user's option wins over the settings' (relax_type_all over both smoother directions)
+  const double user = amg_residual_with_options(a, plain, {{"P_max", "2"}});
+  EXPECT_NE(user, defaults);
+  EXPECT_EQ(amg_residual_with_options(a, tuned, {{"P_max", "2"}}),
+            amg_residual_with_options(a, plain,
+                                      {{"coarsen_type", "HMIS"},
+                                       {"interp_type", "ext+i"},
+                                       {"P_max", "2"},
+                                       {"agg_nl", "1"},
+                                       {"agg_num_paths", "2"},
+                                       {"relax_type_down", "SOR/Jacobi"},
+                                       {"relax_type_up", "backward-SOR/Jacobi"}}));
+  LinearSolverSettings one_way = plain;
+  one_way.amg_smoother = "one-way";
+  EXPECT_EQ(amg_residual_with_options(a, one_way, {{"relax_type_all", "symmetric-SOR/Jacobi"}}),
+            defaults);
   LinearSolverSettings symmetric = plain;
   symmetric.amg_smoother = "symmetric";  // PETSc's default, named
   EXPECT_EQ(amg_residual(a, symmetric), defaults);
