@@ -181,15 +181,12 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   // a user's option wins over the settings' (relax_type_all over both smoother directions)
   const double user = amg_residual_with_options(a, plain, {{"P_max", "2"}});
   EXPECT_NE(user, defaults);
+  auto by_hand_with_user = by_hand;
+  for (auto& [key, value] : by_hand_with_user) {
+    if (key == "P_max") value = "2";
+  }
   EXPECT_EQ(amg_residual_with_options(a, tuned, {{"P_max", "2"}}),
-            amg_residual_with_options(a, plain,
-                                      {{"coarsen_type", "HMIS"},
-                                       {"interp_type", "ext+i"},
-                                       {"P_max", "2"},
-                                       {"agg_nl", "1"},
-                                       {"agg_num_paths", "2"},
-                                       {"relax_type_down", "SOR/Jacobi"},
-                                       {"relax_type_up", "backward-SOR/Jacobi"}}));
+            amg_residual_with_options(a, plain, by_hand_with_user));
   LinearSolverSettings one_way = plain;
   one_way.amg_smoother = "one-way";
   EXPECT_EQ(amg_residual_with_options(a, one_way, {{"relax_type_all", "symmetric-SOR/Jacobi"}}),
