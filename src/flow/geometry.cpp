@@ -92,6 +92,23 @@ Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layou
       }
     }
   }
+  // Per block, the pairs whose cross metric is zero at every stored point (halos included:
+  // the stencils of a block's points reach only into its own box).
+  orthogonal_.assign(static_cast<std::size_t>(layout_.blocks()), {});
+  for (auto& pairs : orthogonal_) {
+    for (int j = 0; j < 3; ++j) {
+      for (int l = 0; l < 3; ++l) pairs[idx(j)][idx(l)] = l != j;
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int l = 0; l < 3; ++l) {
+      if (l == j) continue;
+      const auto& gjl = g_[idx(j)][idx(l)];
+      for (std::size_t q = 0; q < n; ++q) {
+        if (gjl[q] != 0.0) orthogonal_[idx(layout_.ijk(q).block)][idx(j)][idx(l)] = false;
+      }
+    }
+  }
 }
 
 void Geometry::place(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& origin0,

@@ -30,6 +30,18 @@ class Geometry {
   /// g[j][l] = b^j_k b^l_k / J (the contravariant metric tensor times J); a cross term
   /// (j != l) below 1e-12 sqrt(g[j][j] g[l][l]) is exactly zero (orthogonal grids).
   const std::vector<double>& g(int j, int l) const { return g_[idx(j)][idx(l)]; }
+  /// Whether g[j][l] (j != l) is exactly zero at every stored point of layout block `block`,
+  /// halos included (a Cartesian block, an overset background box): the stencils then skip the
+  /// cross terms without reading them. Rigid motions keep it (place()).
+  bool orthogonal(int block, int j, int l) const {
+    return orthogonal_[idx(block)][idx(j)][idx(l)] != 0;
+  }
+  /// The same in every block of this rank.
+  bool orthogonal(int j, int l) const {
+    for (const auto& pairs : orthogonal_)
+      if (pairs[idx(j)][idx(l)] == 0) return false;
+    return true;
+  }
   /// Position of a stored point.
   Eigen::Vector3d point(std::size_t n) const { return {x_[0][n], x_[1][n], x_[2][n]}; }
   const std::vector<double>& coord(int c) const { return x_[idx(c)]; }
@@ -77,6 +89,7 @@ class Geometry {
   std::vector<double> jac_;
   std::array<std::array<std::vector<double>, 3>, 3> b_;
   std::array<std::array<std::vector<double>, 3>, 3> g_;
+  std::vector<std::array<std::array<char, 3>, 3>> orthogonal_;  ///< per layout block
 };
 
 }  // namespace carena::flow

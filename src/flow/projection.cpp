@@ -226,11 +226,11 @@ Eigen::Vector3d Projection::nodal_gradient(const std::vector<double>& p, std::si
 }
 
 double Projection::face_gradient(const std::vector<double>& p, const Differences& central,
-                                 std::size_t q, std::size_t m, int d, int s) const {
+                                 int block, std::size_t q, std::size_t m, int d, int s) const {
   const double gf = 0.5 * (geo_.g(d, d)[q] + geo_.g(d, d)[m]);
   double face = gf * static_cast<double>(s) * (p[m] - p[q]);
   for (int l = 0; l < 3; ++l) {
-    if (l == d) continue;
+    if (l == d || geo_.orthogonal(block, d, l)) continue;  // (the term would add zeros)
     const double gl = 0.5 * (geo_.g(d, l)[q] + geo_.g(d, l)[m]);
     face += gl * 0.5 * (central[uz(l)][q] + central[uz(l)][m]);
   }
@@ -299,11 +299,16 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     auto& g = grad_at[uz(d)];
     f.resize(n);
     g.assign(n, 0.0);
+    const std::array<bool, 3> orthogonal{geo_.orthogonal(d, 0), geo_.orthogonal(d, 1),
+                                         geo_.orthogonal(d, 2)};
     for (std::size_t q = 0; q < n; ++q) {
       f[q] = contravariant(u, d, q);
       if (bcs_.is_boundary(q) || (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole))
         continue;
-      for (int l = 0; l < 3; ++l) g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
+      for (int l = 0; l < 3; ++l) {
+        if (l != d && orthogonal[uz(l)]) continue;  // (it would add zeros)
+        g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
+      }
     }
   }
   std::vector<double> div(n, 0.0);
@@ -382,14 +387,15 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             // boundary: without it the first continuity cell lacks the O(a h^2) interpolation
             // term on one face, an O(a h) truncation error there.
             flux = mean + a * (0.5 * (g[q] + boundary_gradient(p, m, d)) -
-                               face_gradient(p, central, q, m, d, s));
+                               face_gradient(p, central, ijk.block, q, m, d, s));
             break;
           case Face::Open:
             flux = mean + a * (0.5 * (g[q] + extrapolated_gradient(p, m, d)) -
-                               face_gradient(p, central, q, m, d, s));
+                               face_gradient(p, central, ijk.block, q, m, d, s));
             break;
           case Face::Interior:
-            flux = mean + a * (0.5 * (g[q] + g[m]) - face_gradient(p, central, q, m, d, s));
+            flux =
+                mean + a * (0.5 * (g[q] + g[m]) - face_gradient(p, central, ijk.block, q, m, d, s));
             break;
         }
         div[q] += static_cast<double>(s) * flux;

@@ -131,10 +131,10 @@ class Projection {
   /// Central differences 0.5 (p(+e_l) - p(-e_l)) per direction, zero where a side is missing.
   using Differences = std::array<std::vector<double>, 3>;
   Differences central_differences(const std::vector<double>& p) const;
-  /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d (tangential
-  /// parts from the central differences).
-  double face_gradient(const std::vector<double>& p, const Differences& central, std::size_t q,
-                       std::size_t m, int d, int s) const;
+  /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d of layout
+  /// block `block` (tangential parts from the central differences).
+  double face_gradient(const std::vector<double>& p, const Differences& central, int block,
+                       std::size_t q, std::size_t m, int d, int s) const;
   /// D_l p at point m: central, second-order one-sided where the block ends in l (zero in a flat
   /// direction, or with a single point in l).
   double difference(const std::vector<double>& p, std::size_t m, int l) const;

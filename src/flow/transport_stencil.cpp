@@ -77,7 +77,7 @@ void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
     a.add(static_cast<long>(n), jinv * (fp + fm));
     // diffusion, cross terms d/dxi^j (Gamma g^{jl} d/dxi^l), central at the neighbours
     for (int l = 0; l < 3; ++l) {
-      if (l == j || lay.flat(p.block, l)) continue;
+      if (l == j || lay.flat(p.block, l) || geometry.orthogonal(p.block, j, l)) continue;
       const auto& gjl = geometry.g(j, l);
       for (int sj = -1; sj <= 1; sj += 2) {
         const auto m = uz(lay.neighbour(p, j, sj));

@@ -41,6 +41,46 @@ TEST(FlowGeometry, AffineGridMetricsAreExact) {
   }
 }
 
+// The flags that let the stencils skip cross metrics (Geometry::orthogonal): every pair on a box,
+// none on the skewed cube, and on a box sheared in the x-y plane only the pairs that do not
+// involve both of its first two directions; per block, and over the blocks only where each is.
+TEST(FlowGeometry, OrthogonalPairsAreFoundPerBlock) {
+  BoxSpec spec;
+  spec.points = {6, 5, 4};
+  spec.thin = false;
+  const grid::Block box = make_box(spec);
+  grid::Block sheared = box;
+  sheared.set_name("sheared");
+  for (int k = 0; k < box.nk(); ++k) {
+    for (int j = 0; j < box.nj(); ++j) {
+      for (int i = 0; i < box.ni(); ++i) {
+        const Eigen::Vector3d x = box.point(i, j, k);
+        sheared.set_point(i, j, k, {x.x() + 0.3 * x.y(), x.y(), x.z()});
+      }
+    }
+  }
+  const grid::Block skewed = test::skewed_cube(7);
+  const grid::Grid both{{box, sheared}};
+  const Geometry two(both, Layout(both));
+  const Geometry alone(skewed, Layout(skewed));
+  for (int j = 0; j < 3; ++j) {
+    for (int l = 0; l < 3; ++l) {
+      const bool cross = l != j;
+      const bool xy = (j == 0 && l == 1) || (j == 1 && l == 0);
+      EXPECT_EQ(two.orthogonal(0, j, l), cross) << j << l;
+      EXPECT_EQ(two.orthogonal(1, j, l), cross && !xy) << j << l;
+      EXPECT_EQ(two.orthogonal(j, l), cross && !xy) << j << l;
+      EXPECT_FALSE(alone.orthogonal(0, j, l)) << j << l;
+      // a flag is what the metric holds: zero at every point where it is set
+      for (std::size_t q = 0; q < two.layout().size(); ++q) {
+        if (cross && two.orthogonal(two.layout().ijk(q).block, j, l)) {
+          EXPECT_EQ(two.g(j, l)[q], 0.0);
+        }
+      }
+    }
+  }
+}
+
 TEST(FlowGeometry, GclHoldsToRoundOffOnSkewedGrid) {
   const auto block = test::skewed_cube(9);
   const Geometry g(block, Layout(block));
