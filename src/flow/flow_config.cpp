@@ -172,7 +172,13 @@ const bool declared = [] {
                                "twice the smoothing work; it converges where overset "
                                "interpolation rows stall the one-way V-cycle) or auto "
                                "(one-way on grids without overset patches, symmetric with them)")
-                   .choices({"auto", "one-way", "symmetric"}));
+                   .choices({"auto", "one-way", "symmetric"}))
+          .add(KeySpec::string("amg_relaxation_order", "auto",
+                               "order of the smoother's points: lexicographic (storage order: "
+                               "one pass over the matrix a sweep), cf (coarse points, then fine "
+                               "ones: PETSc's default, two passes over interleaved rows) or auto "
+                               "(lexicographic on grids without overset patches, cf with them)")
+                   .choices({"auto", "lexicographic", "cf"}));
       section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",
                                 "relative tolerance of the outer iterations before the last (their "
                                 "correction is superseded; 0: rtol for every one)")
@@ -300,6 +306,7 @@ LinearSolverSettings solver_settings(const Section& s) {
     out.amg_aggressive_levels = s.integer32("amg_aggressive_levels");
     out.amg_aggressive_paths = s.integer32("amg_aggressive_paths");
     out.amg_smoother = s.string("amg_smoother");
+    out.amg_relaxation_order = s.string("amg_relaxation_order");
   }
   out.max_iterations = s.integer32("max_iterations");
   return out;

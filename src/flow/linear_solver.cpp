@@ -58,6 +58,8 @@ LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregu
   }
   if (settings.amg_smoother == "auto")
     settings.amg_smoother = irregular_rows ? "symmetric" : "one-way";
+  if (settings.amg_relaxation_order == "auto")
+    settings.amg_relaxation_order = irregular_rows ? "cf" : "lexicographic";
   return settings;
 }
 
@@ -76,6 +78,11 @@ LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
   if (!smoother.empty() && smoother != "symmetric" && smoother != "one-way") {
     throw Error("linear solver '" + name_ + "': amg_smoother '" + smoother +
                 "' is neither symmetric nor one-way (\"auto\" is made by with_amg_choices)");
+  }
+  const std::string& order = settings_.amg_relaxation_order;
+  if (!order.empty() && order != "cf" && order != "lexicographic") {
+    throw Error("linear solver '" + name_ + "': amg_relaxation_order '" + order +
+                "' is neither cf nor lexicographic (\"auto\" is made by with_amg_choices)");
   }
   if (settings_.amg_aggressive_levels < 0) {
     throw Error("linear solver '" + name_ +
@@ -184,6 +191,10 @@ void LinearSolver::set_matrix(const SparseRows& m) {
         down = "SOR/Jacobi";
         up = "backward-SOR/Jacobi";
       }
+      // hypre's relax_order 0 through PETSc's flag (false keeps PETSc's C/F order)
+      std::string no_cf;
+      if (a.amg_relaxation_order == "lexicographic") no_cf = "true";
+      if (a.amg_relaxation_order == "cf") no_cf = "false";
       const std::pair<const char*, std::string> amg[] = {
           {"pc_hypre_boomeramg_coarsen_type", a.amg_coarsening},
           {"pc_hypre_boomeramg_interp_type", a.amg_interpolation},
@@ -191,7 +202,8 @@ void LinearSolver::set_matrix(const SparseRows& m) {
           {"pc_hypre_boomeramg_agg_nl", std::to_string(a.amg_aggressive_levels)},
           {"pc_hypre_boomeramg_agg_num_paths", std::to_string(a.amg_aggressive_paths)},
           {"pc_hypre_boomeramg_relax_type_down", down},
-          {"pc_hypre_boomeramg_relax_type_up", up}};
+          {"pc_hypre_boomeramg_relax_type_up", up},
+          {"pc_hypre_boomeramg_no_CF", no_cf}};
       const auto given = [&](const std::string& option) {
         PetscBool has = PETSC_FALSE;
         petsc_check(PetscOptionsHasName(nullptr, nullptr, option.c_str(), &has),

@@ -158,6 +158,7 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   tuned.amg_aggressive_levels = 1;
   tuned.amg_aggressive_paths = 2;
   tuned.amg_smoother = "one-way";
+  tuned.amg_relaxation_order = "lexicographic";
   const double defaults = amg_residual(a, plain);
   const double chosen = amg_residual(a, tuned);
   EXPECT_NE(chosen, defaults);
@@ -169,7 +170,8 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
       {"agg_nl", "1"},
       {"agg_num_paths", "2"},
       {"relax_type_down", "SOR/Jacobi"},
-      {"relax_type_up", "backward-SOR/Jacobi"}};
+      {"relax_type_up", "backward-SOR/Jacobi"},
+      {"no_CF", "true"}};
   EXPECT_EQ(amg_residual_with_options(a, plain, by_hand), chosen);
   // each option of the set counts (leaving any one out changes the solve), so each one reaches
   // hypre under its name: the smoother's down and up sweeps and the aggressive paths included
@@ -194,41 +196,54 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   LinearSolverSettings symmetric = plain;
   symmetric.amg_smoother = "symmetric";  // PETSc's default, named
   EXPECT_EQ(amg_residual(a, symmetric), defaults);
+  LinearSolverSettings cf = plain;
+  cf.amg_relaxation_order = "cf";  // PETSc's default, named
+  EXPECT_EQ(amg_residual(a, cf), defaults);
 
   LinearSolverSettings automatic = tuned;
   automatic.amg_max_interpolation = -1;
   automatic.amg_aggressive_levels = -1;
   automatic.amg_smoother = "auto";
+  automatic.amg_relaxation_order = "auto";
   const LinearSolverSettings regular = with_amg_choices(automatic, false);
   EXPECT_EQ(regular.amg_max_interpolation, 4);
   EXPECT_EQ(regular.amg_aggressive_levels, 1);
   EXPECT_EQ(regular.amg_smoother, "one-way");
+  EXPECT_EQ(regular.amg_relaxation_order, "lexicographic");
   const LinearSolverSettings flat = with_amg_choices(automatic, false, true);
   EXPECT_EQ(flat.amg_max_interpolation, 4);
   EXPECT_EQ(flat.amg_aggressive_levels, 0);
   EXPECT_EQ(flat.amg_smoother, "one-way");
+  EXPECT_EQ(flat.amg_relaxation_order, "lexicographic");
   const LinearSolverSettings overset = with_amg_choices(automatic, true);
   EXPECT_EQ(overset.amg_max_interpolation, 0);
   EXPECT_EQ(overset.amg_aggressive_levels, 0);
   EXPECT_EQ(overset.amg_smoother, "symmetric");
+  EXPECT_EQ(overset.amg_relaxation_order, "cf");
   const LinearSolverSettings kept = with_amg_choices(tuned, true);  // chosen ones stay
   EXPECT_EQ(kept.amg_max_interpolation, 4);
   EXPECT_EQ(kept.amg_aggressive_levels, 1);
   EXPECT_EQ(kept.amg_smoother, "one-way");
+  EXPECT_EQ(kept.amg_relaxation_order, "lexicographic");
 
   // unresolved or unknown choices are errors that name them
   struct Bad {
     int max_interpolation, levels;
     const char* smoother;
+    const char* order;
     const char* named;
   };
-  for (const Bad& b : {Bad{-1, 1, "one-way", "amg_max_interpolation"},
-                       Bad{4, -1, "one-way", "amg_aggressive_levels"},
-                       Bad{4, 1, "auto", "amg_smoother"}, Bad{4, 1, "forward", "amg_smoother"}}) {
+  for (const Bad& b :
+       {Bad{-1, 1, "one-way", "cf", "amg_max_interpolation"},
+        Bad{4, -1, "one-way", "cf", "amg_aggressive_levels"},
+        Bad{4, 1, "auto", "cf", "amg_smoother"}, Bad{4, 1, "forward", "cf", "amg_smoother"},
+        Bad{4, 1, "one-way", "auto", "amg_relaxation_order"},
+        Bad{4, 1, "one-way", "red-black", "amg_relaxation_order"}}) {
     LinearSolverSettings bad = tuned;
     bad.amg_max_interpolation = b.max_interpolation;
     bad.amg_aggressive_levels = b.levels;
     bad.amg_smoother = b.smoother;
+    bad.amg_relaxation_order = b.order;
     try {
       LinearSolver solver("pressure", bad);
       ADD_FAILURE() << b.named << ": no error";
