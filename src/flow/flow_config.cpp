@@ -177,7 +177,8 @@ const bool declared = [] {
                                "order of the smoother's points: lexicographic (storage order: "
                                "one pass over the matrix a sweep), cf (coarse points, then fine "
                                "ones: PETSc's default, two passes over interleaved rows) or auto "
-                               "(lexicographic on grids without overset patches, cf with them)")
+                               "(lexicographic on 3D grids without overset patches, cf on 2D "
+                               "grids and with overset patches)")
                    .choices({"auto", "lexicographic", "cf"}));
       section.add(KeySpec::real("rtol_intermediate", 1e-3, "-",
                                 "relative tolerance of the outer iterations before the last (their "

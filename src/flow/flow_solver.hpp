@@ -147,10 +147,10 @@ struct FlowSettings {
   OversetSettings overset;
   LinearSolverSettings momentum{.ksp = "bcgs", .pc = "bjacobi", .max_iterations = 200};
   /// BoomerAMG with HMIS coarsening, ext+i interpolation and, on grids without overset rows,
-  /// interpolation of at most 4 entries a row, the one-way smoother in lexicographic order and on
-  /// 3D grids aggressive coarsening on the finest level (two paths) (with_amg_choices): on the 3D
-  /// cavity its operator complexity stays at 1.5 to 1.8 from 15.6k to 1M points (PETSc's
-  /// defaults: 3.2 to 4.6) at 5 to 7 iterations (docs/numerics.md, cost).
+  /// interpolation of at most 4 entries a row, the one-way smoother and on 3D
+  /// grids lexicographic relaxation and aggressive coarsening on the finest level (two paths)
+  /// (with_amg_choices): on the 3D cavity its operator complexity stays at 1.5 to 1.8 from 15.6k to
+  /// 1M points (PETSc's defaults: 3.2 to 4.6) at 5 to 7 iterations (docs/numerics.md, cost).
   LinearSolverSettings pressure{.ksp = "gmres",
                                 .pc = "hypre",
                                 .max_iterations = 200,

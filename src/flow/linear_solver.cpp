@@ -59,7 +59,7 @@ LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregu
   if (settings.amg_smoother == "auto")
     settings.amg_smoother = irregular_rows ? "symmetric" : "one-way";
   if (settings.amg_relaxation_order == "auto")
-    settings.amg_relaxation_order = irregular_rows ? "cf" : "lexicographic";
+    settings.amg_relaxation_order = irregular_rows || two_dimensional ? "cf" : "lexicographic";
   return settings;
 }
 

@@ -44,19 +44,20 @@ struct LinearSolverSettings {
   /// The order in which the smoother visits the points: "cf" (coarse points, then fine ones:
   /// PETSc's default), "lexicographic" (in storage order, one pass over the matrix a sweep
   /// where C/F ordering makes two over interleaved rows; hypre's relax_order 0), "auto": as
-  /// amg_smoother; empty: PETSc's default.
+  /// amg_aggressive_levels; empty: PETSc's default.
   std::string amg_relaxation_order{};
 };
 
 /// `settings` with its "auto" BoomerAMG choices made: the system's matrix has rows that are
 /// neither symmetric nor diagonally dominant (`irregular_rows`: overset interpolation rows) or
 /// not, on a grid that is two-dimensional (one plane thick) or not. Without such rows,
-/// interpolation truncated to 4 entries a row, the one-way smoother in lexicographic order and,
-/// on 3D grids, one level of aggressive coarsening (on the 2D cylinder it takes 9 iterations
-/// where 6 do without, and the coarse levels of a 5-point stencil stay sparse anyway); with
-/// them, PETSc's BoomerAMG defaults (on the overset flat plate the one-way smoother stalls the
-/// pressure solves at 200 iterations where the symmetric one takes 75, and aggressive coarsening
-/// breaks GMRES down; docs/numerics.md, cost).
+/// interpolation truncated to 4 entries a row, the one-way smoother and, on 3D grids, one level
+/// of aggressive coarsening (on the 2D cylinder it takes 9 iterations where 6 do without, and
+/// the coarse levels of a 5-point stencil stay sparse anyway) and lexicographic relaxation
+/// (0.87 of the V-cycle's time at C/F order on the 1M-point cavity; on the 2D cylinder the run
+/// takes 1.07 times as long as at C/F order); with them, PETSc's BoomerAMG defaults (on the overset
+/// flat plate the one-way smoother stalls the pressure solves at 200 iterations where the symmetric
+/// one takes 75, and aggressive coarsening breaks GMRES down; docs/numerics.md, cost).
 LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregular_rows,
                                       bool two_dimensional = false);
 

@@ -214,7 +214,7 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   EXPECT_EQ(flat.amg_max_interpolation, 4);
   EXPECT_EQ(flat.amg_aggressive_levels, 0);
   EXPECT_EQ(flat.amg_smoother, "one-way");
-  EXPECT_EQ(flat.amg_relaxation_order, "lexicographic");
+  EXPECT_EQ(flat.amg_relaxation_order, "cf");
   const LinearSolverSettings overset = with_amg_choices(automatic, true);
   EXPECT_EQ(overset.amg_max_interpolation, 0);
   EXPECT_EQ(overset.amg_aggressive_levels, 0);
