@@ -36,12 +36,6 @@ class Geometry {
   bool orthogonal(int block, int j, int l) const {
     return orthogonal_[idx(block)][idx(j)][idx(l)] != 0;
   }
-  /// The same in every block of this rank.
-  bool orthogonal(int j, int l) const {
-    for (const auto& pairs : orthogonal_)
-      if (pairs[idx(j)][idx(l)] == 0) return false;
-    return true;
-  }
   /// Position of a stored point.
   Eigen::Vector3d point(std::size_t n) const { return {x_[0][n], x_[1][n], x_[2][n]}; }
   const std::vector<double>& coord(int c) const { return x_[idx(c)]; }

@@ -180,6 +180,8 @@ class Layout {
   /// Block point index of a block's own stored point.
   std::size_t block_index(const grid::Block& block, std::size_t index) const;
 
+  /// The layout block whose box stores point q (ijk(q).block without the rest).
+  int block_of(std::size_t q) const { return block_of_[q]; }
   /// A block's own point (not a halo point).
   bool real(std::size_t q) const { return real_[q] != 0; }
   /// A halo point that lies on no block: it carries nothing, no stencil may use it.

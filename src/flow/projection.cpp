@@ -299,14 +299,13 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
     auto& g = grad_at[uz(d)];
     f.resize(n);
     g.assign(n, 0.0);
-    const std::array<bool, 3> orthogonal{geo_.orthogonal(d, 0), geo_.orthogonal(d, 1),
-                                         geo_.orthogonal(d, 2)};
     for (std::size_t q = 0; q < n; ++q) {
       f[q] = contravariant(u, d, q);
       if (bcs_.is_boundary(q) || (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole))
         continue;
+      const int block = lay.block_of(q);
       for (int l = 0; l < 3; ++l) {
-        if (l != d && orthogonal[uz(l)]) continue;  // (it would add zeros)
+        if (l != d && geo_.orthogonal(block, d, l)) continue;  // (it would add zeros)
         g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
       }
     }

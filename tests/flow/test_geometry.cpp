@@ -7,6 +7,7 @@
 #include "flow/box_grid.hpp"
 #include "flow/geometry.hpp"
 #include "grid/foil_grid.hpp"
+#include "grid/split.hpp"
 #include "mms_solution.hpp"
 
 namespace carena::flow {
@@ -41,39 +42,48 @@ TEST(FlowGeometry, AffineGridMetricsAreExact) {
   }
 }
 
-// The flags that let the stencils skip cross metrics (Geometry::orthogonal): every pair on a box,
-// none on the skewed cube, and on a box sheared in the x-y plane only the pairs that do not
-// involve both of its first two directions; per block, and over the blocks only where each is.
-TEST(FlowGeometry, OrthogonalPairsAreFoundPerBlock) {
+// The flags that let the stencils skip cross metrics (Geometry::orthogonal): per block, halos
+// included. A box of 11 x 5 x 4 points cut in two along i, its second half sheared in the x-y
+// plane by a shear that vanishes on the interface (so that the points there still match): the
+// first half's own points have no cross metric, but its halo planes hold the second half's,
+// so its x-y pair is not flagged; the second half's x-z and y-z pairs are. The skewed cube
+// has none; no diagonal pair is flagged; wherever a flag is set the metric is zero.
+TEST(FlowGeometry, OrthogonalPairsAreFoundPerBlockHalosIncluded) {
   BoxSpec spec;
-  spec.points = {6, 5, 4};
+  spec.points = {11, 5, 4};
   spec.thin = false;
-  const grid::Block box = make_box(spec);
-  grid::Block sheared = box;
-  sheared.set_name("sheared");
-  for (int k = 0; k < box.nk(); ++k) {
-    for (int j = 0; j < box.nj(); ++j) {
-      for (int i = 0; i < box.ni(); ++i) {
-        const Eigen::Vector3d x = box.point(i, j, k);
-        sheared.set_point(i, j, k, {x.x() + 0.3 * x.y(), x.y(), x.z()});
+  grid::Grid halves = grid::split_block(make_box(spec), {2, 1, 1});
+  grid::Block& sheared = halves.blocks[1];
+  const double x0 = sheared.point(0, 0, 0).x();  // the interface plane
+  for (int k = 0; k < sheared.nk(); ++k) {
+    for (int j = 0; j < sheared.nj(); ++j) {
+      for (int i = 0; i < sheared.ni(); ++i) {
+        const Eigen::Vector3d x = sheared.point(i, j, k);
+        sheared.set_point(i, j, k, {x.x() + 0.3 * x.y() * (x.x() - x0), x.y(), x.z()});
       }
     }
   }
+  const Geometry two(halves, Layout(halves));
+  const Layout& lay = two.layout();
+  ASSERT_EQ(lay.blocks(), 2);
+  double own = 0.0, halo = 0.0;  // |g^01| over the first half's own and halo points
+  for (std::size_t q = 0; q < lay.size(); ++q) {
+    if (lay.ijk(q).block != 0) continue;
+    (lay.real(q) ? own : halo) += std::abs(two.g(0, 1)[q]);
+  }
+  EXPECT_EQ(own, 0.0);
+  EXPECT_GT(halo, 0.0);
   const grid::Block skewed = test::skewed_cube(7);
-  const grid::Grid both{{box, sheared}};
-  const Geometry two(both, Layout(both));
   const Geometry alone(skewed, Layout(skewed));
   for (int j = 0; j < 3; ++j) {
     for (int l = 0; l < 3; ++l) {
       const bool cross = l != j;
       const bool xy = (j == 0 && l == 1) || (j == 1 && l == 0);
-      EXPECT_EQ(two.orthogonal(0, j, l), cross) << j << l;
+      EXPECT_EQ(two.orthogonal(0, j, l), cross && !xy) << j << l;
       EXPECT_EQ(two.orthogonal(1, j, l), cross && !xy) << j << l;
-      EXPECT_EQ(two.orthogonal(j, l), cross && !xy) << j << l;
       EXPECT_FALSE(alone.orthogonal(0, j, l)) << j << l;
-      // a flag is what the metric holds: zero at every point where it is set
-      for (std::size_t q = 0; q < two.layout().size(); ++q) {
-        if (cross && two.orthogonal(two.layout().ijk(q).block, j, l)) {
+      for (std::size_t q = 0; q < lay.size(); ++q) {
+        if (cross && two.orthogonal(lay.ijk(q).block, j, l)) {
           EXPECT_EQ(two.g(j, l)[q], 0.0);
         }
       }

@@ -196,6 +196,9 @@ TEST(LinearSolverAmg, TheChoicesReachBoomerAmgAndStayTheSolversOwn) {
   LinearSolverSettings symmetric = plain;
   symmetric.amg_smoother = "symmetric";  // PETSc's default, named
   EXPECT_EQ(amg_residual(a, symmetric), defaults);
+  LinearSolverSettings lexicographic = plain;
+  lexicographic.amg_relaxation_order = "lexicographic";
+  EXPECT_EQ(amg_residual_with_options(a, lexicographic, {{"no_CF", "false"}}), defaults);
   LinearSolverSettings cf = plain;
   cf.amg_relaxation_order = "cf";  // PETSc's default, named
   EXPECT_EQ(amg_residual(a, cf), defaults);
