@@ -105,7 +105,7 @@ Geometry::Geometry(const grid::Grid& grid, const Layout& layout) : layout_(layou
       if (l == j) continue;
       const auto& gjl = g_[idx(j)][idx(l)];
       for (std::size_t q = 0; q < n; ++q) {
-        if (gjl[q] != 0.0) orthogonal_[idx(layout_.ijk(q).block)][idx(j)][idx(l)] = false;
+        if (gjl[q] != 0.0) orthogonal_[idx(layout_.block_of(q))][idx(j)][idx(l)] = false;
       }
     }
   }
