@@ -237,21 +237,39 @@ double Projection::face_gradient(const std::vector<double>& p, const Differences
   return face;
 }
 
-Projection::Differences Projection::central_differences(const std::vector<double>& p) const {
+void Projection::nodal_terms(const std::array<std::vector<double>, 3>& u,
+                             const std::vector<double>& p) const {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
-  Differences out;
-  for (int l = 0; l < 3; ++l) {
-    auto& o = out[uz(l)];
-    o.assign(n, 0.0);
-    for (std::size_t q = 0; q < n; ++q) {
-      const auto ijk = lay.ijk(q);
-      if (lay.flat(ijk.block, l)) continue;  // zero
-      const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
-      if (up >= 0 && dn >= 0) o[q] = 0.5 * (p[uz(up)] - p[uz(dn)]);
+  for (int d = 0; d < 3; ++d) {
+    central_[uz(d)].resize(n);
+    flux_at_[uz(d)].resize(n);
+    grad_at_[uz(d)].resize(n);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto ijk = lay.ijk(q);
+    for (int l = 0; l < 3; ++l) {
+      double c = 0.0;  // zero in a flat direction and where a side is missing
+      if (!lay.flat(ijk.block, l)) {
+        const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
+        if (up >= 0 && dn >= 0) c = 0.5 * (p[uz(up)] - p[uz(dn)]);
+      }
+      central_[uz(l)][q] = c;
+    }
+    const bool gradient = !(bcs_.is_boundary(q) ||
+                            (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole));
+    for (int d = 0; d < 3; ++d) {
+      flux_at_[uz(d)][q] = contravariant(u, d, q);
+      double g = 0.0;
+      if (gradient) {
+        for (int l = 0; l < 3; ++l) {
+          if (l != d && geo_.orthogonal(ijk.block, d, l)) continue;  // (it would add zeros)
+          g += geo_.g(d, l)[q] * central_[uz(l)][q];
+        }
+      }
+      grad_at_[uz(d)][q] = g;
     }
   }
-  return out;
 }
 
 double Projection::difference(const std::vector<double>& p, std::size_t m, int l) const {
@@ -292,24 +310,11 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
   const std::size_t n = lay.size();
   // Nodal fluxes U^d = b^d . u everywhere, central differences of p and the nodal gradients
   // G_d = g^{dl} D_l p at interior points, once.
-  const Differences central = central_differences(p);
-  std::array<std::vector<double>, 3> flux_at, grad_at;
-  for (int d = 0; d < 3; ++d) {
-    auto& f = flux_at[uz(d)];
-    auto& g = grad_at[uz(d)];
-    f.resize(n);
-    g.assign(n, 0.0);
-    for (std::size_t q = 0; q < n; ++q) {
-      f[q] = contravariant(u, d, q);
-      if (bcs_.is_boundary(q) || (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole))
-        continue;
-      const int block = lay.block_of(q);
-      for (int l = 0; l < 3; ++l) {
-        if (l != d && geo_.orthogonal(block, d, l)) continue;  // (it would add zeros)
-        g[q] += geo_.g(d, l)[q] * central[uz(l)][q];
-      }
-    }
-  }
+  nodal_terms(u, p);
+  const Differences& central = central_;
+  const auto& flux_at = flux_at_;
+  const auto& grad_at = grad_at_;
+  for (auto& f : upper_) f.resize(n);
   std::vector<double> div(n, 0.0);
   // Per region an inner fringe encloses (label_fringe_regions; summed over the ranks): the net
   // outward flux through its faces, its through-flow (half the sum of the faces' absolute
@@ -333,8 +338,18 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
       if (lay.flat(ijk.block, d)) continue;  // its two faces carry the same flux
       const auto& f = flux_at[uz(d)];
       const auto& g = grad_at[uz(d)];
+      auto& upper = upper_[uz(d)];
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
+        if (s < 0 && m < q && lay.owned(m) && bcs_.solved(m)) {
+          // The face below q was met at m, earlier in this loop (an owned point that precedes
+          // q; a direction that wraps round a periodic block steps to a later one), as m's face
+          // above it: two solved points, so an interior face from either side, and the same
+          // expression with the operands of its sums swapped and p[q] - p[m] negated, hence
+          // the same value to the last bit.
+          div[q] -= upper[m];
+          continue;
+        }
         const double mean = 0.5 * (f[q] + f[m]);
         double flux = 0.0;  // through the face between q and m, oriented +xi_d
         const Face kind = face_kind(m);
@@ -398,6 +413,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             break;
         }
         div[q] += static_cast<double>(s) * flux;
+        if (s > 0 && kind == Face::Interior) upper[q] = flux;
         if (bcs_.replaced(m) && bcs_.overset()->inner(m) && region_[m] >= 0) {
           const auto b = static_cast<std::size_t>(region_[m]);
           net[b] += static_cast<double>(s) * flux;

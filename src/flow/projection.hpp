@@ -130,7 +130,10 @@ class Projection {
   Eigen::Vector3d nodal_gradient(const std::vector<double>& p, std::size_t r) const;
   /// Central differences 0.5 (p(+e_l) - p(-e_l)) per direction, zero where a side is missing.
   using Differences = std::array<std::vector<double>, 3>;
-  Differences central_differences(const std::vector<double>& p) const;
+  /// One pass over the stored points for divergence(): the central differences of p into
+  /// central_, the nodal fluxes U^d = b^d . u into flux_at_ and the nodal gradients
+  /// G_d = g^{dl} D_l p (zero at boundary points and holes) into grad_at_.
+  void nodal_terms(const std::array<std::vector<double>, 3>& u, const std::vector<double>& p) const;
   /// The compact gradient g^{dl} dp/dxi^l on the face between q and m = q + s e_d of layout
   /// block `block` (tangential parts from the central differences).
   double face_gradient(const std::vector<double>& p, const Differences& central, int block,
@@ -180,6 +183,10 @@ class Projection {
   bool full_system_ = false;
   bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
+  /// divergence()'s work arrays, kept between calls (their size is the layout's): nodal_terms()
+  /// fills the first three; upper_[d][q] holds the flux through the interior face between q and
+  /// q + e_d, computed at q and taken up again at q + e_d.
+  mutable Differences central_, flux_at_, grad_at_, upper_;
 };
 
 }  // namespace carena::flow
