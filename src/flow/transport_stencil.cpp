@@ -43,6 +43,23 @@ Stencil upwind(ConvectionScheme scheme, int room_up, int room_down, int from) {
   }
   return s;
 }
+// The two biased stencils where a point has at least 3 of its block's own points on either
+// side in the direction (as much room as upwind() ever asks for).
+struct Deep {
+  Stencil from_below, from_above;
+};
+const Deep& deep_stencils(ConvectionScheme scheme) {
+  static const std::array<Deep, 3> all = [] {
+    std::array<Deep, 3> a{};
+    for (const ConvectionScheme s :
+         {ConvectionScheme::SecondOrderUpwind, ConvectionScheme::FourthOrderUpwindBiased,
+          ConvectionScheme::FirstOrderUpwind}) {
+      a[static_cast<std::size_t>(s)] = {upwind(s, 3, 3, -1), upwind(s, 3, 3, 1)};
+    }
+    return a;
+  }();
+  return all[static_cast<std::size_t>(scheme)];
+}
 }  // namespace
 
 void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
@@ -57,16 +74,32 @@ void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
     const auto up = uz(lay.neighbour(p, j, 1)), dn = uz(lay.neighbour(p, j, -1));
     // convection: both biased stencils always enter, so the pattern does not change
     const double u = contravariant[static_cast<std::size_t>(j)][n];
-    const int rm = lay.room(p, j, -1), rp = lay.room(p, j, 1);
-    const Stencil from_below = upwind(scheme, rm, rp, -1);
-    const Stencil from_above = upwind(scheme, rp, rm, 1);
+    // Three or more own points on both sides: the stencils of ample room, and each neighbour
+    // within the block's box, one stride per step (Layout::neighbour's index, without its
+    // checks); elsewhere the room that is there, and neighbour() for each point.
+    const int own = p[static_cast<std::size_t>(j)];
+    const bool deep = own >= 3 && lay.n(p.block, j) - 1 - own >= 3;
+    Stencil from_below, from_above;
+    if (deep) {
+      const Deep& s = deep_stencils(scheme);
+      from_below = s.from_below;
+      from_above = s.from_above;
+    } else {
+      const int rm = lay.room(p, j, -1), rp = lay.room(p, j, 1);
+      from_below = upwind(scheme, rm, rp, -1);
+      from_above = upwind(scheme, rp, rm, 1);
+    }
+    const long stride = static_cast<long>(up) - static_cast<long>(n);
+    const auto at = [&](int offset) {
+      return deep ? static_cast<long>(n) + offset * stride : lay.neighbour(p, j, offset);
+    };
     for (int t = 0; t < from_below.count; ++t) {
       const auto ut = static_cast<std::size_t>(t);
-      a.add(lay.neighbour(p, j, from_below.offset[ut]), std::max(u, 0.0) * from_below.weight[ut]);
+      a.add(at(from_below.offset[ut]), std::max(u, 0.0) * from_below.weight[ut]);
     }
     for (int t = 0; t < from_above.count; ++t) {
       const auto ut = static_cast<std::size_t>(t);
-      a.add(lay.neighbour(p, j, from_above.offset[ut]), std::min(u, 0.0) * from_above.weight[ut]);
+      a.add(at(from_above.offset[ut]), std::min(u, 0.0) * from_above.weight[ut]);
     }
     // diffusion, normal part: face values by averaging
     const auto& gjj = geometry.g(j, j);
