@@ -307,7 +307,8 @@ void FlowSolver::add_transposed_stress() {
 
 void FlowSolver::solve_momentum() {
   std::vector<double> rhs, ax;
-  double residual = 0.0, scale = 0.0, reference = 0.0;
+  // `residual`: this rank's sum of squares; `measured`: the solvers' own, over every rank
+  double residual = 0.0, measured = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
   if (variable_viscosity_) add_transposed_stress();
   for (int c = 0; c < 3; ++c) {
@@ -316,23 +317,27 @@ void FlowSolver::solve_momentum() {
                      variable_viscosity_ ? &stress_source_[uc] : &total_source_[uc]};
     const bool same_matrix = c > 0 && !has_symmetry_;
     momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
-    // over several ranks the overset rows' remote donors follow the stored points
-    rows_.multiply(overset_.columns_of(u_[uc], extended_), ax);
-    for (std::size_t q = 0; q < rhs.size(); ++q) {
-      residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
-      scale += rhs[q] * rhs[q];
+    LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
+    if (!same_matrix) solver.set_matrix(rows_);
+    // The residual of the velocity before the solve: the Krylov method's own initial residual
+    // where it measures the true one (BiCGStab and GMRES as set up), else one product here.
+    const bool by_solver = solver.measures_initial_residual();
+    if (!by_solver) {
+      // over several ranks the overset rows' remote donors follow the stored points
+      rows_.multiply(overset_.columns_of(u_[uc], extended_), ax);
+      for (std::size_t q = 0; q < rhs.size(); ++q) residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
     }
+    for (const double b : rhs) scale += b * b;
     if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
       // the reference: the residual of the last step's velocity
       rows_.multiply(overset_.columns_of(u_old_[uc], extended_), ax);
       for (std::size_t q = 0; q < rhs.size(); ++q) reference += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
     }
-    LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
-    if (!same_matrix) solver.set_matrix(rows_);
     const auto r = solver.solve(rhs, u_[uc]);
+    if (by_solver) measured += r.initial_residual * r.initial_residual;
     report_.momentum_iterations += r.iterations;
   }
-  residual = std::sqrt(geo_.layout().sum(residual));
+  residual = std::sqrt(geo_.layout().sum(residual) + measured);
   scale = std::sqrt(geo_.layout().sum(scale));
   if (!std::isfinite(residual)) {
     check_fields("before the momentum solve");

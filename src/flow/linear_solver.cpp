@@ -69,7 +69,9 @@ struct LinearSolver::Impl {
   KSP ksp = nullptr;
   std::vector<int> ptr, cols;
   PetscInt n = 0;
-  double rtol = 0.0;  ///< the tolerance the KSP holds now
+  double rtol = 0.0;                   ///< the tolerance the KSP holds now
+  Convergence* convergence = nullptr;  ///< the wrapped default test (the KSP owns it), if any
+  bool unpreconditioned = false;       ///< the KSP tests the unpreconditioned residual norm
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -99,6 +101,10 @@ LinearSolver::~LinearSolver() {
   reset();
 }
 
+bool LinearSolver::measures_initial_residual() const {
+  return impl_->convergence != nullptr && impl_->unpreconditioned;
+}
+
 void LinearSolver::reset() {
   if (impl_->ksp) KSPDestroy(&impl_->ksp);
   if (impl_->a) MatDestroy(&impl_->a);
@@ -107,6 +113,8 @@ void LinearSolver::reset() {
   impl_->ptr.clear();
   impl_->cols.clear();
   impl_->rtol = 0.0;
+  impl_->convergence = nullptr;
+  impl_->unpreconditioned = false;
 }
 
 void LinearSolver::set_matrix(const SparseRows& m) {
@@ -244,11 +252,14 @@ void LinearSolver::set_matrix(const SparseRows& m) {
       wrapped->destroy_fallback = test_destroy;
       petsc_check(KSPSetConvergenceTest(s.ksp, converged, wrapped.get(), destroy_convergence),
                   "KSPSetConvergenceTest");
-      static_cast<void>(wrapped.release());  // the KSP owns it now (destroy_convergence)
+      s.convergence = wrapped.release();  // the KSP owns it now (destroy_convergence)
     } else {
       petsc_check(KSPSetConvergenceTest(s.ksp, test, test_ctx, test_destroy),
                   "KSPSetConvergenceTest");
     }
+    KSPNormType norm_type = KSP_NORM_DEFAULT;
+    petsc_check(KSPGetNormType(s.ksp, &norm_type), "KSPGetNormType");
+    s.unpreconditioned = norm_type == KSP_NORM_UNPRECONDITIONED;
     PetscReal held = 0.0;
     petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, nullptr), "KSPGetTolerances");
     s.rtol = static_cast<double>(held);
@@ -285,6 +296,7 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   petsc_check(VecGetArray(s.x, &px), "VecGetArray");
   for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
   petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
+  if (s.convergence) s.convergence->start = -1.0;
   petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
   KSPGetConvergedReason(s.ksp, &reason);
@@ -325,6 +337,20 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   PetscReal norm = 0.0;
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);
+  if (measures_initial_residual()) {
+    // The test's norm at iteration 0 (a solve that BiCGStab broke down in started GMRES from
+    // the same guess: the same norm). GMRES returns a zero residual on entry untested: then
+    // the final norm, at iteration 0, is it.
+    const PetscReal start = s.convergence->start;
+    if (start >= 0.0) {
+      r.initial_residual = static_cast<double>(start);
+    } else if (its == 0) {
+      r.initial_residual = r.residual;
+    } else {
+      throw Error("linear solver '" + name_ + "': the Krylov method did not test its initial " +
+                  "residual");
+    }
+  }
   r.converged = reason > 0;
   if (reason == KSP_DIVERGED_ITS && (++unconverged_ == 1 || unconverged_ % 100 == 0)) {
     log().warn(

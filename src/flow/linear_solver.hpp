@@ -76,6 +76,9 @@ class LinearSolveError : public NumericalError {
 struct LinearSolveResult {
   int iterations = 0;
   double residual = 0.0;  ///< final preconditioned residual norm (PETSc's)
+  /// ||b - A x0||_2 over every rank's unknowns, x0 the initial guess, where the Krylov method
+  /// measured it (LinearSolver::measures_initial_residual()); -1 otherwise.
+  double initial_residual = -1.0;
   bool converged = false;
 };
 
@@ -106,6 +109,11 @@ class LinearSolver {
   LinearSolveResult solve(const std::vector<double>& b, std::vector<double>& x,
                           bool intermediate = false);
   const std::string& name() const { return name_; }
+  /// Whether solve() reports the true initial residual (LinearSolveResult::initial_residual):
+  /// the Krylov method tests the unpreconditioned norm (GMRES and BiCGStab as set up here, unless
+  /// the options change it) through PETSc's default test, which this solver wraps. Known from
+  /// the first set_matrix() on; a caller that needs the residual computes it itself otherwise.
+  bool measures_initial_residual() const;
   /// Solves that BiCGStab broke down in and GMRES took over (from the same initial guess).
   long breakdowns() const { return breakdowns_; }
   /// Solves that stopped at max_iterations short of their tolerance (each returns its iterate,

@@ -89,6 +89,65 @@ TEST(LinearSolverLimits, AStopAtTheIterationLimitIsCountedAndMarkedUnconverged) 
   }
 }
 
+// The initial residual a solve reports (FlowSolver takes the momentum residual from it instead
+// of a product of its own) is ||b - A x0||_2 of the initial guess, for BiCGStab and GMRES as
+// set up (right-preconditioned, testing the unpreconditioned norm), also where it is exactly
+// zero (GMRES returns at once, untested); a Krylov method that tests another norm (CG,
+// preconditioned from the left) reports none.
+TEST(LinearSolverLimits, TheInitialResidualIsTheTrueOneOfTheGuess) {
+  const std::size_t n = 40;
+  SparseRows a(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    a.begin_row(r);
+    if (r > 0) a.add(static_cast<long>(r) - 1, -1.0);
+    a.add(static_cast<long>(r), 3.0 + 0.1 * static_cast<double>(r));
+    if (r + 1 < n) a.add(static_cast<long>(r) + 1, -1.5);  // not symmetric
+  }
+  a.finish();
+  std::vector<double> b(n), guess(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    b[r] = std::sin(0.3 * static_cast<double>(r));
+    guess[r] = 0.2 * std::cos(0.7 * static_cast<double>(r));
+  }
+  const auto true_residual = [&](const std::vector<double>& x) {
+    std::vector<double> ax;
+    a.multiply(x, ax);
+    double s = 0.0;
+    for (std::size_t r = 0; r < n; ++r) s += (ax[r] - b[r]) * (ax[r] - b[r]);
+    return std::sqrt(s);
+  };
+  const double expected = true_residual(guess);
+  ASSERT_GT(expected, 0.1);
+  for (const char* method : {"bcgs", "gmres"}) {
+    LinearSolverSettings s;
+    s.ksp = method;
+    s.pc = "jacobi";
+    s.rtol = 1e-10;
+    LinearSolver solver("initial", s);
+    solver.set_matrix(a);
+    EXPECT_TRUE(solver.measures_initial_residual()) << method;
+    std::vector<double> x = guess;
+    const LinearSolveResult r = solver.solve(b, x);
+    EXPECT_TRUE(r.converged) << method;
+    EXPECT_GT(r.iterations, 1) << method;
+    EXPECT_NEAR(r.initial_residual, expected, 1e-13 * expected) << method;
+    // a zero residual, exactly: GMRES returns on entry without calling the test
+    std::vector<double> zero(n, 0.0), x0(n, 0.0);
+    const LinearSolveResult none = solver.solve(zero, x0);
+    EXPECT_EQ(none.iterations, 0) << method;
+    EXPECT_EQ(none.initial_residual, 0.0) << method;
+  }
+  LinearSolverSettings s;
+  s.ksp = "cg";
+  s.pc = "jacobi";
+  s.max_iterations = 5;
+  LinearSolver solver("initial", s);
+  solver.set_matrix(a);
+  EXPECT_FALSE(solver.measures_initial_residual());
+  std::vector<double> x = guess;
+  EXPECT_EQ(solver.solve(b, x).initial_residual, -1.0);
+}
+
 /// The 7-point Laplacian on n^3 points with identity rows on the boundary.
 SparseRows cube_laplacian(int n) {
   const auto at = [n](int i, int j, int k) {
