@@ -337,20 +337,6 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   PetscReal norm = 0.0;
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);
-  if (measures_initial_residual()) {
-    // The test's norm at iteration 0 (a solve that BiCGStab broke down in started GMRES from
-    // the same guess: the same norm). GMRES returns a zero residual on entry untested: then
-    // the final norm, at iteration 0, is it.
-    const PetscReal start = s.convergence->start;
-    if (start >= 0.0) {
-      r.initial_residual = static_cast<double>(start);
-    } else if (its == 0) {
-      r.initial_residual = r.residual;
-    } else {
-      throw Error("linear solver '" + name_ + "': the Krylov method did not test its initial " +
-                  "residual");
-    }
-  }
   r.converged = reason > 0;
   if (reason == KSP_DIVERGED_ITS && (++unconverged_ == 1 || unconverged_ % 100 == 0)) {
     log().warn(
@@ -364,6 +350,21 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
     throw LinearSolveError("linear solver '" + name_ + "' diverged (PETSc reason " +
                                std::to_string(static_cast<int>(reason)) + ", " + why + ")",
                            reason == KSP_DIVERGED_PC_FAILED);
+  }
+  if (measures_initial_residual()) {
+    // The test's norm at iteration 0 (a solve that BiCGStab broke down in started GMRES from
+    // the same guess: the same norm). GMRES returns a zero residual on entry untested: then
+    // the final norm, at iteration 0, is it. (A non-finite initial residual or a failed
+    // preconditioner skips the test too, but ends in the divergence thrown above.)
+    const PetscReal start = s.convergence->start;
+    if (start >= 0.0) {
+      r.initial_residual = static_cast<double>(start);
+    } else if (its == 0) {
+      r.initial_residual = r.residual;
+    } else {
+      throw Error("linear solver '" + name_ + "': the Krylov method did not test its initial " +
+                  "residual");
+    }
   }
   const PetscScalar* cx = nullptr;
   petsc_check(VecGetArrayRead(s.x, &cx), "VecGetArrayRead");

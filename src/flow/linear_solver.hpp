@@ -75,7 +75,7 @@ class LinearSolveError : public NumericalError {
 
 struct LinearSolveResult {
   int iterations = 0;
-  double residual = 0.0;  ///< final preconditioned residual norm (PETSc's)
+  double residual = 0.0;  ///< PETSc's final residual norm, of the kind the method tests
   /// ||b - A x0||_2 over every rank's unknowns, x0 the initial guess, where the Krylov method
   /// measured it (LinearSolver::measures_initial_residual()); -1 otherwise.
   double initial_residual = -1.0;

@@ -128,7 +128,8 @@ class Projection {
   Face face_kind(std::size_t m) const;
   /// (1/J) b^l dp/dxi^l at an interior point (central), zero at boundary points (never corrected).
   Eigen::Vector3d nodal_gradient(const std::vector<double>& p, std::size_t r) const;
-  /// Central differences 0.5 (p(+e_l) - p(-e_l)) per direction, zero where a side is missing.
+  /// Per direction, a value per stored point (the central differences
+  /// 0.5 (p(+e_l) - p(-e_l)), zero where a side is missing, and the other work arrays).
   using Differences = std::array<std::vector<double>, 3>;
   /// One pass over the stored points for divergence(): the central differences of p into
   /// central_, the nodal fluxes U^d = b^d . u into flux_at_ and the nodal gradients
@@ -185,7 +186,8 @@ class Projection {
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
   /// divergence()'s work arrays, kept between calls (their size is the layout's): nodal_terms()
   /// fills the first three; upper_[d][q] holds the flux through the interior face between q and
-  /// q + e_d, computed at q and taken up again at q + e_d.
+  /// q + e_d as computed at q, which q + e_d takes up in the same call where it is a solved
+  /// point that q precedes (other entries may be stale: never read).
   mutable Differences central_, flux_at_, grad_at_, upper_;
 };
 

@@ -43,23 +43,6 @@ Stencil upwind(ConvectionScheme scheme, int room_up, int room_down, int from) {
   }
   return s;
 }
-// The two biased stencils where a point has at least 3 of its block's own points on either
-// side in the direction (as much room as upwind() ever asks for).
-struct Deep {
-  Stencil from_below, from_above;
-};
-const Deep& deep_stencils(ConvectionScheme scheme) {
-  static const std::array<Deep, 3> all = [] {
-    std::array<Deep, 3> a{};
-    for (const ConvectionScheme s :
-         {ConvectionScheme::SecondOrderUpwind, ConvectionScheme::FourthOrderUpwindBiased,
-          ConvectionScheme::FirstOrderUpwind}) {
-      a[static_cast<std::size_t>(s)] = {upwind(s, 3, 3, -1), upwind(s, 3, 3, 1)};
-    }
-    return a;
-  }();
-  return all[static_cast<std::size_t>(scheme)];
-}
 }  // namespace
 
 void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
@@ -79,16 +62,10 @@ void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
     // checks); elsewhere the room that is there, and neighbour() for each point.
     const int own = p[static_cast<std::size_t>(j)];
     const bool deep = own >= 3 && lay.n(p.block, j) - 1 - own >= 3;
-    Stencil from_below, from_above;
-    if (deep) {
-      const Deep& s = deep_stencils(scheme);
-      from_below = s.from_below;
-      from_above = s.from_above;
-    } else {
-      const int rm = lay.room(p, j, -1), rp = lay.room(p, j, 1);
-      from_below = upwind(scheme, rm, rp, -1);
-      from_above = upwind(scheme, rp, rm, 1);
-    }
+    // (upwind() asks for at most 3 points of room: 3 stands for any more, as room() counts)
+    const int rm = deep ? 3 : lay.room(p, j, -1), rp = deep ? 3 : lay.room(p, j, 1);
+    const Stencil from_below = upwind(scheme, rm, rp, -1);
+    const Stencil from_above = upwind(scheme, rp, rm, 1);
     const long stride = static_cast<long>(up) - static_cast<long>(n);
     const auto at = [&](int offset) {
       return deep ? static_cast<long>(n) + offset * stride : lay.neighbour(p, j, offset);
