@@ -92,7 +92,8 @@ TEST(LinearSolverLimits, AStopAtTheIterationLimitIsCountedAndMarkedUnconverged) 
 // The initial residual a solve reports (FlowSolver takes the momentum residual from it instead
 // of a product of its own) is ||b - A x0||_2 of the initial guess, for BiCGStab and GMRES as
 // set up (right-preconditioned, testing the unpreconditioned norm), also where it is exactly
-// zero (GMRES returns at once, untested); a Krylov method that tests another norm (CG,
+// zero (GMRES returns at once, untested); a non-finite one ends in the solve's divergence, as
+// before; a Krylov method that tests another norm (CG,
 // preconditioned from the left) reports none.
 TEST(LinearSolverLimits, TheInitialResidualIsTheTrueOneOfTheGuess) {
   const std::size_t n = 40;
@@ -131,6 +132,11 @@ TEST(LinearSolverLimits, TheInitialResidualIsTheTrueOneOfTheGuess) {
     EXPECT_TRUE(r.converged) << method;
     EXPECT_GT(r.iterations, 1) << method;
     EXPECT_NEAR(r.initial_residual, expected, 1e-13 * expected) << method;
+    // a non-finite residual skips the test too (after a solve of several iterations, whose
+    // count BiCGStab leaves standing then): the solve's divergence is what is thrown
+    std::vector<double> bad = b, y = guess;
+    bad[n / 2] = std::nan("");
+    EXPECT_THROW(solver.solve(bad, y), LinearSolveError) << method;
     // a zero residual, exactly: GMRES returns on entry without calling the test
     std::vector<double> zero(n, 0.0), x0(n, 0.0);
     const LinearSolveResult none = solver.solve(zero, x0);
