@@ -15,6 +15,7 @@ option(CARENA_BUILD_BENCH "Build the benchmarks" OFF)
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/pch.cmake)
 
 # One OBJECT library per part of src/. Object files are linked whole, so self-registering
 # models are never dropped by the linker. carena_lib gathers every part into one archive.
@@ -23,6 +24,7 @@ function(carena_add_part name)
   add_library(carena_${name} OBJECT ${ARGN})
   target_include_directories(carena_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   carena_set_warnings(carena_${name})
+  carena_use_pch(carena_${name})
   set_property(GLOBAL APPEND PROPERTY CARENA_PARTS carena_${name})
 endfunction()
 
@@ -40,6 +42,7 @@ add_library(carena::all ALIAS carena_all)
 add_executable(carena src/app/main.cpp)
 target_link_libraries(carena PRIVATE carena::all)
 carena_set_warnings(carena)
+carena_use_pch(carena)
 
 if(CARENA_BUILD_TESTS)
   enable_testing()

@@ -43,7 +43,7 @@ bench:
 ## make asan: Debug build with AddressSanitizer and UBSan, running the unit tests
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCARENA_SANITIZE=ON $(CMAKE_ARGS)
-	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	cmake --build $(ASAN_BUILD) -j$(JOBS) --target unit-tests
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -L unit
 
 ## make docs: regenerate docs/case-reference.md from the schemas

@@ -12,3 +12,7 @@ pkg_check_modules(CARENA_HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
 if(CARENA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# PETSc's pkg-config file gives its users -D_FORTIFY_SOURCE=2. Every target gets it, so that all
+# can share one precompiled header (cmake/pch.cmake) and are hardened alike. glibc ignores it
+# without optimization (the Debug build).
+add_compile_definitions(_FORTIFY_SOURCE=2)

@@ -6,6 +6,9 @@
 # lets `ctest -j` start the long tests first on a fresh build, which has no timings of its own
 # yet; without it they start last, by test number, and the last runs alone.
 include(GoogleTest)
+# unit-tests builds what the unit-labelled tests run, and no more: `make asan` builds only it.
+add_custom_target(unit-tests)
+add_dependencies(unit-tests carena)
 function(carena_add_gtest name)
   cmake_parse_arguments(T "" "TIMEOUT;COST" "LABELS;SOURCES;PARTS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -20,6 +23,7 @@ function(carena_add_gtest name)
   target_compile_definitions(${name} PRIVATE CARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CARENA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   carena_set_warnings(${name})
+  carena_use_pch(${name} TEST)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
@@ -30,6 +34,9 @@ function(carena_add_gtest name)
   endif()
   if(T_ENVIRONMENT)
     list(APPEND _properties ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+  if("unit" IN_LIST T_LABELS)
+    add_dependencies(unit-tests ${name})
   endif()
   gtest_discover_tests(${name} PROPERTIES ${_properties} DISCOVERY_TIMEOUT 60)
 endfunction()

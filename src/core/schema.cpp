@@ -208,10 +208,11 @@ std::string SchemaRegistry::reference_markdown() const {
     md += "| key | type | unit | default | allowed | description |\n";
     md += "|---|---|---|---|---|---|\n";
     for (const auto& k : s->keys()) {
-      md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.name(), value_type_name(k.type()),
-                        k.unit().empty() ? "-" : k.unit(),
-                        k.is_required() ? "**required**" : "`" + k.fallback_text() + "`",
-                        k.range_text(), k.doc());
+      md += fmt::format(
+          "| `{}` | {} | {} | {} | {} | {} |\n", k.name(), value_type_name(k.type()),
+          k.unit().empty() ? "-" : k.unit(),
+          k.is_required() ? std::string("**required**") : fmt::format("`{}`", k.fallback_text()),
+          k.range_text(), k.doc());
     }
   }
   return md;

@@ -23,8 +23,7 @@ const std::vector<std::string> kSide{"start", "end", "both", "centre"};
 
 SectionSchema& add_axis(SectionSchema& s, const std::string& a, double lo, double hi, int n) {
   return s.add(KeySpec::reals(a, {lo, hi}, "m", a + " range [min, max]").length(2))
-      .add(KeySpec::integer("n" + std::string(a == "x" ? "i" : (a == "y" ? "j" : "k")), n,
-                            "points along " + a)
+      .add(KeySpec::integer(a == "x" ? "ni" : (a == "y" ? "nj" : "nk"), n, "points along " + a)
                .range(2, 100000))
       .add(KeySpec::string("stretch_" + a, "uniform", "point distribution along " + a)
                .choices(kStretch))
@@ -46,120 +45,124 @@ SectionSchema box_schema() {
   return s;
 }
 
-const bool declared =
-    SchemaRegistry::instance().add(
-        SectionSchema("grid",
-                      "Grid generation: `carena run` with [case] job = \"grid\", or "
-                      "`carena grid generate`.")
-            .add(KeySpec::string("type", "box",
-                                 "generator; \"overset\": the blocks of [[grid.component]]")
-                     .choices({"box", "ogrid", "foil", "annulus", "plate", "overset"}))
-            .add(KeySpec::real("min_scaled_jacobian", 1e-6, "-",
-                               "points or cells with a scaled Jacobian at or below this are "
-                               "invalid")
-                     .range(0.0, 1.0))
-            .add(KeySpec::string("file", "grid.xyz", "Plot3D file written in the output folder"))
-            .add(KeySpec::string("encoding", "unformatted", "Plot3D encoding")
-                     .choices({"unformatted", "formatted"}))
-            .add(KeySpec::string("precision", "double", "Plot3D precision")
-                     .choices({"double", "single"}))
-            .add(KeySpec::string("byte_order", "little", "Plot3D byte order (unformatted)")
-                     .choices({"little", "big"}))
-            .add(KeySpec::boolean("vtk", true, "also write grid.vtm (VTK XML) for ParaView"))) &&
-    SchemaRegistry::instance().add(box_schema()) &&
-    SchemaRegistry::instance().add(
-        SectionSchema("grid.ogrid", "O-grid around a circular cylinder (2D, one cell thick).")
-            .add(KeySpec::real("radius", 0.5, "m", "cylinder radius").above(0.0))
-            .add(KeySpec::real("outer_radius", 10.0, "m", "far-field radius").above(0.0))
-            .add(KeySpec::integer("ni", 129, "points around (seam point counted twice)")
-                     .range(5, 100000))
-            .add(KeySpec::integer("nj", 65, "points from the wall to the far field")
-                     .range(2, 100000))
-            .add(KeySpec::real("first_spacing", 1e-3, "m", "first-cell height at the wall")
-                     .above(0.0))
-            .add(KeySpec::reals("center", {0.0, 0.0}, "m", "centre (x, y)").length(2))
-            .add(KeySpec::real("span", 1.0, "m", "extrusion length along z").above(0.0))
-            .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000))) &&
-    SchemaRegistry::instance().add(
-        SectionSchema("grid.foil", "O- or C-grid around a NACA 4-digit section.")
-            .add(KeySpec::string("naca", "0012", "4-digit designation"))
-            .add(KeySpec::string("topology", "cgrid", "grid topology").choices({"cgrid", "ogrid"}))
-            .add(KeySpec::boolean("closed_te", true,
-                                  "closed trailing edge (coefficient -0.1036); false: blunt"))
-            .add(KeySpec::real("chord", 1.0, "m", "chord length").above(0.0))
-            .add(KeySpec::real("alpha", 0.0, "deg", "angle of attack, nose up toward +y")
-                     .range(-30.0, 30.0))
-            .add(KeySpec::integer("side_points", 97, "points per side, trailing to leading edge")
-                     .range(3, 100000))
-            .add(KeySpec::integer("base_cells", 8, "cells across a blunt trailing edge (O-grid)")
-                     .range(1, 10000))
-            .add(KeySpec::integer("nj", 81, "points from the wall to the far field")
-                     .range(3, 100000))
-            .add(KeySpec::real("first_spacing", 1e-4, "m", "first-cell height at the wall")
-                     .above(0.0))
-            .add(KeySpec::real("farfield", 15.0, "-", "far-field radius in chords").above(1.0))
-            .add(KeySpec::integer("wake_points", 49, "C-grid: points along each side of the cut")
-                     .range(3, 100000))
-            .add(KeySpec::real("wake_length", 15.0, "-", "C-grid: cut length in chords").above(0.0))
-            .add(KeySpec::real("span", 1.0, "m", "extrusion length along z").above(0.0))
-            .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000))) &&
-    SchemaRegistry::instance().add(
-        SectionSchema("grid.plate",
-                      "Zero-pressure-gradient flat plate (NASA TMR 2DZP): the plate on y = 0 "
-                      "from x = 0 to length, a symmetry plane ahead of it; a family of grids by "
-                      "level (every 2^level-th point of the finest grid)")
-            .add(KeySpec::real("upstream", 1.0 / 3.0, "m",
-                               "symmetry plane ahead of the leading edge")
-                     .above(0.0))
-            .add(KeySpec::real("length", 2.0, "m", "plate length").above(0.0))
-            .add(KeySpec::real("height", 1.0, "m", "domain height").above(0.0))
-            .add(KeySpec::integer("ni_upstream", 49,
-                                  "finest grid: points from the inflow to the leading edge")
-                     .range(3, 100000))
-            .add(KeySpec::integer("ni_plate", 225, "finest grid: points along the plate")
-                     .range(3, 100000))
-            .add(KeySpec::integer("nj", 193, "finest grid: points from the wall to the top")
-                     .range(3, 100000))
-            .add(KeySpec::real("first_x", 5e-4, "m",
-                               "finest grid: streamwise spacing on both sides of the leading "
-                               "edge")
-                     .above(0.0))
-            .add(KeySpec::string("stretch_y", "geometric", "wall-normal distribution")
-                     .choices({"geometric", "tanh"}))
-            .add(KeySpec::real("first_y", 2e-6, "m", "finest grid: first spacing at the wall")
-                     .above(0.0))
-            .add(KeySpec::integer("level", 0,
-                                  "coarsening: every 2^level-th point of the finest grid in "
-                                  "each direction")
-                     .range(0, 10))
-            .add(KeySpec::real("span", 0.1, "m", "extrusion length along z").above(0.0))
-            .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000))) &&
-    SchemaRegistry::instance().add(
-        SectionSchema("grid.annulus",
-                      "Annular cylinder around an axis: a propeller coupling region.")
-            .add(KeySpec::real("inner_radius", 0.1, "m", "inner (hub) radius").above(0.0))
-            .add(KeySpec::real("outer_radius", 0.6, "m", "outer radius").above(0.0))
-            .add(KeySpec::real("length", 0.4, "m", "axial length").above(0.0))
-            .add(KeySpec::integer("ni", 65, "points around (seam counted twice)").range(5, 100000))
-            .add(KeySpec::integer("nj", 33, "radial points").range(2, 100000))
-            .add(KeySpec::integer("nk", 33, "axial points").range(2, 100000))
-            .add(KeySpec::reals("center", {0.0, 0.0, 0.0}, "m", "centre on the axis").length(3))
-            .add(KeySpec::reals("axis", {1.0, 0.0, 0.0}, "-", "axis direction").length(3))
-            .add(KeySpec::string("stretch_radial", "uniform", "radial distribution")
-                     .choices(kStretch))
-            .add(KeySpec::string("side_radial", "start", "where radial points cluster")
-                     .choices(kSide))
-            .add(KeySpec::real("first_radial", 0.0, "m", "first radial spacing").range(0.0, 1e30))
-            .add(
-                KeySpec::string("stretch_axial", "uniform", "axial distribution").choices(kStretch))
-            .add(KeySpec::string("side_axial", "both", "where axial points cluster").choices(kSide))
-            .add(KeySpec::real("first_axial", 0.0, "m", "first axial spacing").range(0.0, 1e30))
-            .add(KeySpec::string("inner", "wall", "kind of the inner face")
-                     .choices(boundary_kind_names()))
-            .add(KeySpec::string("outer", "overset", "kind of the outer face")
-                     .choices(boundary_kind_names()))
-            .add(KeySpec::string("ends", "overset", "kind of the two end faces")
-                     .choices(boundary_kind_names())));
+SectionSchema grid_schema() {
+  return SectionSchema("grid",
+                       "Grid generation: `carena run` with [case] job = \"grid\", or "
+                       "`carena grid generate`.")
+      .add(
+          KeySpec::string("type", "box", "generator; \"overset\": the blocks of [[grid.component]]")
+              .choices({"box", "ogrid", "foil", "annulus", "plate", "overset"}))
+      .add(KeySpec::real("min_scaled_jacobian", 1e-6, "-",
+                         "points or cells with a scaled Jacobian at or below this are "
+                         "invalid")
+               .range(0.0, 1.0))
+      .add(KeySpec::string("file", "grid.xyz", "Plot3D file written in the output folder"))
+      .add(KeySpec::string("encoding", "unformatted", "Plot3D encoding")
+               .choices({"unformatted", "formatted"}))
+      .add(KeySpec::string("precision", "double", "Plot3D precision").choices({"double", "single"}))
+      .add(KeySpec::string("byte_order", "little", "Plot3D byte order (unformatted)")
+               .choices({"little", "big"}))
+      .add(KeySpec::boolean("vtk", true, "also write grid.vtm (VTK XML) for ParaView"));
+}
+
+SectionSchema ogrid_schema() {
+  return SectionSchema("grid.ogrid", "O-grid around a circular cylinder (2D, one cell thick).")
+      .add(KeySpec::real("radius", 0.5, "m", "cylinder radius").above(0.0))
+      .add(KeySpec::real("outer_radius", 10.0, "m", "far-field radius").above(0.0))
+      .add(KeySpec::integer("ni", 129, "points around (seam point counted twice)").range(5, 100000))
+      .add(KeySpec::integer("nj", 65, "points from the wall to the far field").range(2, 100000))
+      .add(KeySpec::real("first_spacing", 1e-3, "m", "first-cell height at the wall").above(0.0))
+      .add(KeySpec::reals("center", {0.0, 0.0}, "m", "centre (x, y)").length(2))
+      .add(KeySpec::real("span", 1.0, "m", "extrusion length along z").above(0.0))
+      .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000));
+}
+
+SectionSchema foil_schema() {
+  return SectionSchema("grid.foil", "O- or C-grid around a NACA 4-digit section.")
+      .add(KeySpec::string("naca", "0012", "4-digit designation"))
+      .add(KeySpec::string("topology", "cgrid", "grid topology").choices({"cgrid", "ogrid"}))
+      .add(KeySpec::boolean("closed_te", true,
+                            "closed trailing edge (coefficient -0.1036); false: blunt"))
+      .add(KeySpec::real("chord", 1.0, "m", "chord length").above(0.0))
+      .add(KeySpec::real("alpha", 0.0, "deg", "angle of attack, nose up toward +y")
+               .range(-30.0, 30.0))
+      .add(KeySpec::integer("side_points", 97, "points per side, trailing to leading edge")
+               .range(3, 100000))
+      .add(KeySpec::integer("base_cells", 8, "cells across a blunt trailing edge (O-grid)")
+               .range(1, 10000))
+      .add(KeySpec::integer("nj", 81, "points from the wall to the far field").range(3, 100000))
+      .add(KeySpec::real("first_spacing", 1e-4, "m", "first-cell height at the wall").above(0.0))
+      .add(KeySpec::real("farfield", 15.0, "-", "far-field radius in chords").above(1.0))
+      .add(KeySpec::integer("wake_points", 49, "C-grid: points along each side of the cut")
+               .range(3, 100000))
+      .add(KeySpec::real("wake_length", 15.0, "-", "C-grid: cut length in chords").above(0.0))
+      .add(KeySpec::real("span", 1.0, "m", "extrusion length along z").above(0.0))
+      .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000));
+}
+
+SectionSchema plate_schema() {
+  return SectionSchema("grid.plate",
+                       "Zero-pressure-gradient flat plate (NASA TMR 2DZP): the plate on y = 0 "
+                       "from x = 0 to length, a symmetry plane ahead of it; a family of grids by "
+                       "level (every 2^level-th point of the finest grid)")
+      .add(KeySpec::real("upstream", 1.0 / 3.0, "m", "symmetry plane ahead of the leading edge")
+               .above(0.0))
+      .add(KeySpec::real("length", 2.0, "m", "plate length").above(0.0))
+      .add(KeySpec::real("height", 1.0, "m", "domain height").above(0.0))
+      .add(KeySpec::integer("ni_upstream", 49,
+                            "finest grid: points from the inflow to the leading edge")
+               .range(3, 100000))
+      .add(
+          KeySpec::integer("ni_plate", 225, "finest grid: points along the plate").range(3, 100000))
+      .add(KeySpec::integer("nj", 193, "finest grid: points from the wall to the top")
+               .range(3, 100000))
+      .add(KeySpec::real("first_x", 5e-4, "m",
+                         "finest grid: streamwise spacing on both sides of the leading "
+                         "edge")
+               .above(0.0))
+      .add(KeySpec::string("stretch_y", "geometric", "wall-normal distribution")
+               .choices({"geometric", "tanh"}))
+      .add(KeySpec::real("first_y", 2e-6, "m", "finest grid: first spacing at the wall").above(0.0))
+      .add(KeySpec::integer("level", 0,
+                            "coarsening: every 2^level-th point of the finest grid in "
+                            "each direction")
+               .range(0, 10))
+      .add(KeySpec::real("span", 0.1, "m", "extrusion length along z").above(0.0))
+      .add(KeySpec::integer("nk", 2, "points along z").range(2, 100000));
+}
+
+SectionSchema annulus_schema() {
+  return SectionSchema("grid.annulus",
+                       "Annular cylinder around an axis: a propeller coupling region.")
+      .add(KeySpec::real("inner_radius", 0.1, "m", "inner (hub) radius").above(0.0))
+      .add(KeySpec::real("outer_radius", 0.6, "m", "outer radius").above(0.0))
+      .add(KeySpec::real("length", 0.4, "m", "axial length").above(0.0))
+      .add(KeySpec::integer("ni", 65, "points around (seam counted twice)").range(5, 100000))
+      .add(KeySpec::integer("nj", 33, "radial points").range(2, 100000))
+      .add(KeySpec::integer("nk", 33, "axial points").range(2, 100000))
+      .add(KeySpec::reals("center", {0.0, 0.0, 0.0}, "m", "centre on the axis").length(3))
+      .add(KeySpec::reals("axis", {1.0, 0.0, 0.0}, "-", "axis direction").length(3))
+      .add(KeySpec::string("stretch_radial", "uniform", "radial distribution").choices(kStretch))
+      .add(KeySpec::string("side_radial", "start", "where radial points cluster").choices(kSide))
+      .add(KeySpec::real("first_radial", 0.0, "m", "first radial spacing").range(0.0, 1e30))
+      .add(KeySpec::string("stretch_axial", "uniform", "axial distribution").choices(kStretch))
+      .add(KeySpec::string("side_axial", "both", "where axial points cluster").choices(kSide))
+      .add(KeySpec::real("first_axial", 0.0, "m", "first axial spacing").range(0.0, 1e30))
+      .add(
+          KeySpec::string("inner", "wall", "kind of the inner face").choices(boundary_kind_names()))
+      .add(KeySpec::string("outer", "overset", "kind of the outer face")
+               .choices(boundary_kind_names()))
+      .add(KeySpec::string("ends", "overset", "kind of the two end faces")
+               .choices(boundary_kind_names()));
+}
+
+// One function per section: a single initializer of them all took GCC half a minute at -O3.
+const bool declared = SchemaRegistry::instance().add(grid_schema()) &&
+                      SchemaRegistry::instance().add(box_schema()) &&
+                      SchemaRegistry::instance().add(ogrid_schema()) &&
+                      SchemaRegistry::instance().add(foil_schema()) &&
+                      SchemaRegistry::instance().add(plate_schema()) &&
+                      SchemaRegistry::instance().add(annulus_schema());
 
 const std::vector<std::string> kGenerators{"box", "ogrid", "foil", "annulus", "plate"};
 

@@ -8,6 +8,7 @@ target_link_libraries(test_mpi_flow PRIVATE carena_core carena_grid carena_paral
   carena_forces carena_motion carena_flow carena_overset carena_turbulence GTest::gtest GTest::gtest_main Threads::Threads)
 target_include_directories(test_mpi_flow PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 carena_set_warnings(test_mpi_flow)
+carena_use_pch(test_mpi_flow TEST)
 add_test(NAME parallel.flow_on_two_ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
     $<TARGET_FILE:test_mpi_flow>)

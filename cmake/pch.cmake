@@ -1,0 +1,44 @@
+# Precompiled headers. The standard and third-party headers that most sources include are parsed
+# once per build instead of once per source: every part and the executables reuse the header of
+# carena_pch, every test executable that of carena_test_pch (the same headers and GoogleTest).
+# A clean build (CI makes two) takes about a quarter less processor time. Only headers that never
+# change with the project go in.
+#
+# GCC takes a precompiled header only where the macros it depends on are defined alike, and CMake
+# adds -Winvalid-pch, so a mismatch stops the build (-Werror) instead of passing unnoticed.
+# That is why _FORTIFY_SOURCE, which PETSc's pkg-config file gives to the parts that use it, is
+# given to every target (cmake/dependencies.cmake).
+#
+# Turn it off (-DCARENA_PRECOMPILED_HEADERS=OFF) to check that every source includes what it uses:
+# the forced include hides a missing one.
+option(CARENA_PRECOMPILED_HEADERS "Precompile the common standard and third-party headers" ON)
+set(CARENA_PCH_HEADERS
+  <algorithm> <array> <cmath> <cstddef> <cstdint> <filesystem> <fstream> <functional> <limits>
+  <map> <memory> <numbers> <optional> <sstream> <string> <utility> <vector>
+  <fmt/format.h> <spdlog/spdlog.h> <Eigen/Core> <Eigen/Geometry>)
+
+if(CARENA_PRECOMPILED_HEADERS)
+  add_library(carena_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch.cpp)
+  target_link_libraries(carena_pch PRIVATE fmt::fmt spdlog::spdlog Eigen3::Eigen)
+  target_precompile_headers(carena_pch PRIVATE ${CARENA_PCH_HEADERS})
+  carena_set_warnings(carena_pch)
+  if(CARENA_BUILD_TESTS OR CARENA_BUILD_BENCH)
+    add_library(carena_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch.cpp)
+    target_link_libraries(carena_test_pch PRIVATE fmt::fmt spdlog::spdlog Eigen3::Eigen
+      GTest::gtest)
+    target_precompile_headers(carena_test_pch PRIVATE ${CARENA_PCH_HEADERS} <gtest/gtest.h>)
+    carena_set_warnings(carena_test_pch)
+  endif()
+endif()
+
+# carena_use_pch(<target> [TEST]): the target reuses carena_pch's header (TEST: carena_test_pch's).
+function(carena_use_pch target)
+  if(NOT CARENA_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  if(ARGV1 STREQUAL "TEST")
+    target_precompile_headers(${target} REUSE_FROM carena_test_pch)
+  else()
+    target_precompile_headers(${target} REUSE_FROM carena_pch)
+  endif()
+endfunction()
