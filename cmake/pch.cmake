@@ -32,13 +32,21 @@ if(CARENA_PRECOMPILED_HEADERS)
 endif()
 
 # carena_use_pch(<target> [TEST]): the target reuses carena_pch's header (TEST: carena_test_pch's).
+# A folder whose targets take another optimisation level in Debug (GCC then refuses a header
+# built at -O0) sets CARENA_OWN_PCH before adding them: in Debug each builds its own header.
 function(carena_use_pch target)
   if(NOT CARENA_PRECOMPILED_HEADERS)
     return()
   endif()
+  set(_headers ${CARENA_PCH_HEADERS})
+  set(_from carena_pch)
   if(ARGV1 STREQUAL "TEST")
-    target_precompile_headers(${target} REUSE_FROM carena_test_pch)
+    list(APPEND _headers <gtest/gtest.h>)
+    set(_from carena_test_pch)
+  endif()
+  if(CARENA_OWN_PCH AND CMAKE_BUILD_TYPE STREQUAL "Debug")
+    target_precompile_headers(${target} PRIVATE ${_headers})
   else()
-    target_precompile_headers(${target} REUSE_FROM carena_pch)
+    target_precompile_headers(${target} REUSE_FROM ${_from})
   endif()
 endfunction()

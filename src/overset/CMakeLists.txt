@@ -1,3 +1,5 @@
+# -O1 in Debug (below): the shared precompiled header is built at -O0 (cmake/pch.cmake).
+set(CARENA_OWN_PCH ON)
 carena_add_part(overset block_view.cpp trilinear.cpp point_tree.cpp cell_locator.cpp
   triangle_tree.cpp wall_surface.cpp hole_cutter.cpp donor_search.cpp classifier.cpp
   connectivity.cpp assembler.cpp lagged_assembler.cpp reweight.cpp surface_weights.cpp)
