@@ -2,11 +2,12 @@
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
 BENCH_BUILD ?= build-bench
+TIDY_BUILD ?= build-tidy
 JOBS       ?= $(shell nproc)
 CASE       ?= cases/default.toml
 CMAKE_ARGS ?=
 
-.PHONY: all deps build run test validate bench asan docs clean
+.PHONY: all deps build run test validate bench asan tidy docs clean
 
 all: build
 
@@ -46,9 +47,19 @@ asan: deps
 	cmake --build $(ASAN_BUILD) -j$(JOBS) --target unit-tests
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -L unit
 
+## make tidy [FILES="src/a.cpp ..."]: clang-tidy (.clang-tidy) on the given sources, by default
+## the .cpp files changed since the last commit. Its compile commands come from a configuration
+## without precompiled headers (clang cannot read GCC's); configuring is enough, nothing is built.
+tidy:
+	@scripts/install-deps --lint
+	cmake -S . -B $(TIDY_BUILD) -DCMAKE_BUILD_TYPE=Release -DCARENA_PRECOMPILED_HEADERS=OFF \
+	  -DCARENA_BUILD_BENCH=ON $(CMAKE_ARGS) > /dev/null
+	clang-tidy -p $(TIDY_BUILD) --quiet --extra-arg=-Wno-unknown-warning-option \
+	  $(or $(FILES),$(shell git diff --name-only HEAD -- '*.cpp'))
+
 ## make docs: regenerate docs/case-reference.md from the schemas
 docs: build
 	$(BUILD)/carena docs case-reference -o docs/case-reference.md
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(BENCH_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(BENCH_BUILD) $(TIDY_BUILD)

@@ -97,6 +97,7 @@ std::string KeySpec::fallback_text() const {
           return v ? "true" : "false";
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
           std::vector<std::string> quoted;
+          quoted.reserve(v.size());
           for (const auto& s : v) quoted.push_back(fmt::format("\"{}\"", s));
           return fmt::format("[{}]", fmt::join(quoted, ", "));
         } else if constexpr (std::is_same_v<T, std::vector<double>> ||

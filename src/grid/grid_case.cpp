@@ -230,10 +230,11 @@ Block make_box(const Section& s) {
     p.axes[d].max = r[1];
     p.axes[d].points = s.integer32(counts[d]);
     p.axes[d].stretching = stretching(s, axes[d]);
-    if (p.axes[d].stretching.side == StretchSide::Centre && p.axes[d].points % 2 == 0)
+    if (p.axes[d].stretching.side == StretchSide::Centre && p.axes[d].points % 2 == 0) {
       s.fail(counts[d], fmt::format("clustering at the centre needs an odd number of points, "
                                     "not {}",
                                     p.axes[d].points));
+    }
     try {
       distribution(p.axes[d].points, r[1] - r[0], p.axes[d].stretching);
     } catch (const Error& e) {
@@ -366,10 +367,11 @@ GridSpec read_grid_spec(Case& config) {
   spec.quality.min_scaled_jacobian = g.real("min_scaled_jacobian");
   if (spec.type == "overset") {
     const auto components = config.list("grid.component");
-    if (components.size() < 2)
+    if (components.size() < 2) {
       g.fail("type", fmt::format("an overset grid system needs two or more [[grid.component]] "
                                  "sections; the case has {}",
                                  components.size()));
+    }
     std::vector<std::string> names;
     for (const Section& c : components) {
       const std::string name = c.string("name");
@@ -418,7 +420,7 @@ Grid generate_grid(Case& config) {
         std::string have;
         for (const auto& p : b.patches()) have += (have.empty() ? "" : ", ") + p.name;
         c.fail("overset_patches",
-               "the " + type + " block has no patch '" + patch + "' (its patches: " + have + ")");
+               fmt::format("the {} block has no patch '{}' (its patches: {})", type, patch, have));
       }
     }
     grid.blocks.push_back(std::move(b));
