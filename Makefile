@@ -54,8 +54,10 @@ tidy:
 	@scripts/install-deps --lint
 	cmake -S . -B $(TIDY_BUILD) -DCMAKE_BUILD_TYPE=Release -DCARENA_PRECOMPILED_HEADERS=OFF \
 	  -DCARENA_BUILD_BENCH=ON $(CMAKE_ARGS) > /dev/null
-	clang-tidy -p $(TIDY_BUILD) --quiet --extra-arg=-Wno-unknown-warning-option \
-	  $(or $(FILES),$(shell git diff --name-only HEAD -- '*.cpp'))
+	@files="$(or $(FILES),$(shell git diff --name-only --diff-filter=d HEAD -- '*.cpp'; \
+	  git ls-files --others --exclude-standard -- '*.cpp'))"; \
+	if [ -z "$$files" ]; then echo "tidy: no changed .cpp files (name some with FILES=...)"; \
+	else clang-tidy -p $(TIDY_BUILD) --quiet --extra-arg=-Wno-unknown-warning-option $$files; fi
 
 ## make docs: regenerate docs/case-reference.md from the schemas
 docs: build

@@ -14,5 +14,5 @@ if(CARENA_BUILD_TESTS)
 endif()
 # PETSc's pkg-config file gives its users -D_FORTIFY_SOURCE=2. Every target gets it, so that all
 # can share one precompiled header (cmake/pch.cmake) and are hardened alike. glibc ignores it
-# without optimization (the Debug build).
+# without optimization (the Debug build, but for the overset part at -O1).
 add_compile_definitions(_FORTIFY_SOURCE=2)
