@@ -15,9 +15,13 @@
 #include <string>
 
 #include "core/log.hpp"
+#include "flow/boundary.hpp"
 #include "flow/box_grid.hpp"
 #include "flow/flow_solver.hpp"
+#include "flow/geometry.hpp"
+#include "flow/layout.hpp"
 #include "flow/linear_solver.hpp"
+#include "flow/momentum.hpp"
 #include "flow/petsc_session.hpp"
 #include "flow/sparse_rows.hpp"
 
@@ -48,6 +52,7 @@ void cavity_step(benchmark::State& state) {
   s.max_outer = 10;
   s.momentum.rtol = 1e-6;
   s.pressure.rtol = 1e-6;
+  s.pressure.rtol_intermediate = 1e-3;
   FlowSolver solver(make_box(box), walls, s);
   solver.set_initial({}, {}, 0.0);
   for (int k = 0; k < 2; ++k) solver.step();
@@ -89,6 +94,80 @@ BENCHMARK(cavity_step)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The momentum equations' assembly alone, as each outer iteration of cavity_step does it: the
+// rows of the first component (its matrix, shared by the other two) and the right-hand sides of
+// all three, on the same cavity, with the convecting fluxes of a smooth rotating field. No
+// solve: the figure isolates carena's own loops from PETSc's and hypre's kernels.
+void momentum_assembly(benchmark::State& state) {
+  carena::set_log_level("warn");
+  const int n = static_cast<int>(state.range(0));
+  BoxSpec box;
+  box.points = {n, n, n};
+  box.upper = {1.0, 1.0, 1.0};
+  box.thin = false;
+  const carena::grid::Block block = make_box(box);
+  std::vector<BoundaryCondition> walls;
+  for (const char* face : {"imin", "imax", "jmin", "jmax", "kmin", "kmax"}) {
+    BoundaryCondition w;
+    w.patch = face;
+    walls.push_back(w);
+  }
+  const Geometry geo(block, Layout(carena::grid::single_block_grid(block)));
+  const BoundaryMap bcs(block, geo, walls);
+  const MomentumAssembler assembler(geo, bcs);
+  const std::size_t size = geo.layout().size();
+  std::array<std::vector<double>, 3> contravariant, previous;
+  std::vector<double> nu(size, 1.0 / 400.0), p(size, 0.0);
+  for (std::size_t q = 0; q < size; ++q) {
+    const Eigen::Vector3d x = geo.point(q);
+    const double ux = std::sin(3.0 * x.y()), uy = -std::sin(3.0 * x.x()), uz = 0.1 * x.z();
+    for (int j = 0; j < 3; ++j) {
+      contravariant[static_cast<std::size_t>(j)].push_back(
+          (geo.b(j, 0)[q] * ux + geo.b(j, 1)[q] * uy + geo.b(j, 2)[q] * uz) / geo.jacobian()[q]);
+    }
+    p[q] = std::cos(x.x()) * std::cos(x.y());
+  }
+  for (auto& v : previous) v.assign(size, 0.1);
+  MomentumInputs in;
+  in.dt = 0.5 / (n - 1);
+  in.bdf = {1.5, -2.0, 0.5};
+  in.nu = &nu;
+  in.contravariant = &contravariant;
+  SparseRows rows;
+  std::vector<double> rhs;
+  const auto assemble_all = [&] {
+    for (int c = 0; c < 3; ++c) {
+      const auto uc = static_cast<std::size_t>(c);
+      const ComponentState s{&previous[uc], &previous[uc], &p, nullptr};
+      assembler.assemble(in, c, s, c == 0 ? &rows : nullptr, rhs);
+    }
+  };
+  assemble_all();  // the vectors' first allocation
+  double seconds = 0.0;
+  long assemblies = 0;
+  for (auto _ : state) {
+    const std::clock_t start = std::clock();
+    assemble_all();
+    seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    ++assemblies;
+    benchmark::DoNotOptimize(rows.values().data());
+    benchmark::DoNotOptimize(rhs.data());
+  }
+  const auto points = static_cast<double>(size);
+  state.counters["points"] = points;
+  state.counters["entries_per_row"] = static_cast<double>(rows.cols().size()) / points;
+  state.counters["us_per_point_assembly"] =
+      1e6 * seconds / (points * static_cast<double>(assemblies));
+}
+
+BENCHMARK(momentum_assembly)
+    ->Arg(25)
+    ->Arg(40)
+    ->Arg(64)
+    ->Arg(100)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 // References for the growth of the cost per point with N that owes nothing to the flow solver's
 // algorithm: on the same n^3 points, the 7-point Laplacian (identity rows on the boundary)

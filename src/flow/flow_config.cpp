@@ -185,6 +185,15 @@ const bool declared = [] {
                                 "correction is superseded; 0: rtol for every one)")
                       .range(0.0, 1.0));
     }
+    if (std::string(name) == "flow.momentum_solver") {
+      section.add(KeySpec::boolean("lag_preconditioner", true,
+                                   "with a fixed viscosity (no turbulence model), a step's outer "
+                                   "iterations after the first keep the first one's "
+                                   "preconditioner (its ILU factors) instead of factoring each "
+                                   "new matrix; every solve still meets rtol, and one that does "
+                                   "not within 2n + 5 iterations (n: the last solve with its "
+                                   "own factors) is solved again with them"));
+    }
     r.add(std::move(section));
   }
   r.add(SectionSchema("flow.turbulence",
@@ -300,6 +309,8 @@ LinearSolverSettings solver_settings(const Section& s) {
   out.hypre = s.string("hypre");
   out.rtol = s.real("rtol");
   if (s.schema().find("rtol_intermediate")) out.rtol_intermediate = s.real("rtol_intermediate");
+  if (s.schema().find("lag_preconditioner"))
+    out.lag_preconditioner = s.boolean("lag_preconditioner");
   if (s.schema().find("amg_coarsening")) {
     out.amg_coarsening = s.string("amg_coarsening");
     out.amg_interpolation = s.string("amg_interpolation");

@@ -318,7 +318,14 @@ void FlowSolver::solve_momentum() {
     const bool same_matrix = c > 0 && !has_symmetry_;
     momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
-    if (!same_matrix) solver.set_matrix(rows_);
+    // A step's later outer iterations change the matrix little where the viscosity is fixed
+    // (only the convecting fluxes move): with lag_preconditioner they keep the first one's
+    // factorization, and the solve still meets rtol with the new matrix. An eddy viscosity
+    // changes the diffusion between outer iterations; on the SST foil's C-grid (cells of
+    // aspect ratio 10^4) the kept factors stalled BiCGStab.
+    const bool keep =
+        settings_.momentum.lag_preconditioner && report_.outer > 0 && !variable_viscosity_;
+    if (!same_matrix) solver.set_matrix(rows_, keep);
     // The residual of the velocity before the solve: the Krylov method's own initial residual
     // where it measures the true one (BiCGStab and GMRES as set up), else one product here.
     const bool by_solver = solver.measures_initial_residual();

@@ -145,7 +145,11 @@ struct FlowSettings {
   std::vector<BlockMotion> more_motions;
   /// Overset grids (used when some block has an Overset patch).
   OversetSettings overset;
-  LinearSolverSettings momentum{.ksp = "bcgs", .pc = "bjacobi", .max_iterations = 200};
+  /// A step's later outer iterations keep the first one's ILU factors (lag_preconditioner): on
+  /// the 3D cavity the same iteration counts at 0.95 of the step's time at 1M points
+  /// (docs/numerics.md, cost).
+  LinearSolverSettings momentum{
+      .ksp = "bcgs", .pc = "bjacobi", .max_iterations = 200, .lag_preconditioner = true};
   /// BoomerAMG with HMIS coarsening, ext+i interpolation and, on grids without overset rows,
   /// interpolation of at most 4 entries a row, the one-way smoother and on 3D
   /// grids lexicographic relaxation and aggressive coarsening on the finest level (two paths)

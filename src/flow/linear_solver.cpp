@@ -2,6 +2,7 @@
 
 #include <petscksp.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -72,6 +73,8 @@ struct LinearSolver::Impl {
   double rtol = 0.0;                   ///< the tolerance the KSP holds now
   Convergence* convergence = nullptr;  ///< the wrapped default test (the KSP owns it), if any
   bool unpreconditioned = false;       ///< the KSP tests the unpreconditioned residual norm
+  bool kept = false;                   ///< the preconditioner is one built for an earlier matrix
+  int fresh_iterations = 0;  ///< of the last solve with a preconditioner built for its matrix
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -115,9 +118,11 @@ void LinearSolver::reset() {
   impl_->rtol = 0.0;
   impl_->convergence = nullptr;
   impl_->unpreconditioned = false;
+  impl_->kept = false;
+  impl_->fresh_iterations = 0;
 }
 
-void LinearSolver::set_matrix(const SparseRows& m) {
+void LinearSolver::set_matrix(const SparseRows& m, bool keep_preconditioner) {
   auto& s = *impl_;
   const bool first = s.a == nullptr;
   if (!first && (m.ptr() != s.ptr || m.cols() != s.cols)) {
@@ -267,7 +272,13 @@ void LinearSolver::set_matrix(const SparseRows& m) {
     s.cols = m.cols();
   }
   petsc_check(MatSetValuesCOO(s.a, m.values().data(), INSERT_VALUES), "MatSetValuesCOO");
+  // (the first matrix always builds one: PETSc sets up a preconditioner that was never set up)
+  const bool keep = keep_preconditioner && !first;
+  petsc_check(KSPSetReusePreconditioner(s.ksp, keep ? PETSC_TRUE : PETSC_FALSE),
+              "KSPSetReusePreconditioner");
   petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
+  // still kept if it was already: the preconditioner stays the one built for an earlier matrix
+  s.kept = keep;
 }
 
 LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<double>& x,
@@ -277,12 +288,13 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   const double rtol = intermediate && settings_.rtol_intermediate > 0.0
                           ? settings_.rtol_intermediate
                           : settings_.rtol;
-  if (rtol != s.rtol) {
-    petsc_check(
-        KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, settings_.max_iterations),
-        "KSPSetTolerances");
-    s.rtol = rtol;
-  }
+  // A kept preconditioner gets a few more iterations than the last one built for its matrix
+  // took; past them it is rebuilt for this matrix and the solve starts again (below).
+  const int limit = s.kept ? std::min(settings_.max_iterations, 2 * s.fresh_iterations + 5)
+                           : settings_.max_iterations;
+  petsc_check(KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, limit),
+              "KSPSetTolerances");
+  s.rtol = rtol;
   // The owned point of each unknown (the identity without a layout).
   const auto point = [&](PetscInt i) {
     return layout_ ? layout_->owned_points()[static_cast<std::size_t>(i)]
@@ -300,6 +312,33 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
   KSPGetConvergedReason(s.ksp, &reason);
+  int earlier = 0;  // iterations of a first try with a kept preconditioner that did not serve
+  if (s.kept && reason < 0) {
+    // The preconditioner of an earlier matrix (set_matrix's keep_preconditioner) did not reach
+    // the tolerance in its iterations: built for this matrix, and the solve again from the
+    // same initial guess, with the solver's own iteration limit.
+    PetscInt its = 0;
+    KSPGetIterationNumber(s.ksp, &its);
+    earlier = static_cast<int>(its);
+    if (rebuilt_++ == 0) {
+      log().info(
+          "linear solver '{}': a kept preconditioner did not converge in {} iterations; "
+          "rebuilt for its matrix (not logged again)",
+          name_, its);
+    }
+    petsc_check(VecGetArray(s.x, &px), "VecGetArray");
+    for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
+    petsc_check(VecRestoreArray(s.x, &px), "VecRestoreArray");
+    petsc_check(KSPSetReusePreconditioner(s.ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
+    petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
+    s.kept = false;
+    petsc_check(
+        KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, settings_.max_iterations),
+        "KSPSetTolerances");
+    if (s.convergence) s.convergence->start = -1.0;
+    petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
+    KSPGetConvergedReason(s.ksp, &reason);
+  }
   KSPType type = nullptr;
   petsc_check(KSPGetType(s.ksp, &type), "KSPGetType");
   const std::string method = type ? type : "";
@@ -333,7 +372,8 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   LinearSolveResult r;
   PetscInt its = 0;
   KSPGetIterationNumber(s.ksp, &its);
-  r.iterations = static_cast<int>(its);
+  r.iterations = earlier + static_cast<int>(its);
+  if (!s.kept) s.fresh_iterations = static_cast<int>(its);
   PetscReal norm = 0.0;
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);

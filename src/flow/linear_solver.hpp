@@ -23,6 +23,9 @@ struct LinearSolverSettings {
   /// Relative tolerance of the solves that a later one supersedes (the pressure correction of
   /// an outer iteration that is not the last of its step); 0: rtol for every solve.
   double rtol_intermediate = 0.0;
+  /// The momentum equations: the outer iterations after a step's first keep its preconditioner
+  /// (LinearSolver::set_matrix's keep_preconditioner) instead of factoring each new matrix.
+  bool lag_preconditioner = false;
   /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: PETSc's
   /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence
   /// (relax_type_all over both smoother directions).
@@ -98,8 +101,11 @@ class LinearSolver {
   /// interpolation rows reference (OversetRows::remote_unknowns()). Read when a matrix pattern
   /// is set up; the vector must outlive the solver's use of it.
   void set_extra_columns(const std::vector<long>* unknowns) { extra_ = unknowns; }
-  /// Sets the matrix (its pattern fixed at the first call, until reset()).
-  void set_matrix(const SparseRows& a);
+  /// Sets the matrix (its pattern fixed at the first call, until reset()). `keep_preconditioner`:
+  /// the next solves keep the preconditioner built for an earlier matrix (a lagged ILU within a
+  /// step's outer iterations, whose matrices differ little) instead of rebuilding it for this
+  /// one; the Krylov method still solves with this matrix, to the same tolerance.
+  void set_matrix(const SparseRows& a, bool keep_preconditioner = false);
   /// Forgets the matrix and the Krylov solver, so that the next set_matrix() may bring a new
   /// pattern (overset grids whose connectivity changed).
   void reset();
@@ -119,6 +125,10 @@ class LinearSolver {
   /// Solves that stopped at max_iterations short of their tolerance (each returns its iterate,
   /// unconverged; the first and every hundredth are logged as warnings).
   long unconverged() const { return unconverged_; }
+  /// Solves whose kept preconditioner (set_matrix's keep_preconditioner) did not converge within
+  /// twice the iterations of the last solve with one built for its matrix, plus 5, and that
+  /// were solved again with one built for theirs (the first is logged).
+  long rebuilt() const { return rebuilt_; }
 
  private:
   struct Impl;
@@ -128,6 +138,7 @@ class LinearSolver {
   const std::vector<long>* extra_ = nullptr;
   std::unique_ptr<Impl> impl_;
   long breakdowns_ = 0;
+  long rebuilt_ = 0;
   long unconverged_ = 0;
 };
 

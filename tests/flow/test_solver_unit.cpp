@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -152,6 +153,91 @@ TEST(LinearSolverLimits, TheInitialResidualIsTheTrueOneOfTheGuess) {
   EXPECT_FALSE(solver.measures_initial_residual());
   std::vector<double> x = guess;
   EXPECT_EQ(solver.solve(b, x).initial_residual, -1.0);
+}
+
+// A kept preconditioner (LinearSolver::set_matrix's keep_preconditioner, the momentum
+// equations' lag_preconditioner) is the one of the earlier matrix, and the solve still meets its
+// tolerance with the new matrix. ILU(0) of a tridiagonal matrix is its exact LU, so BiCGStab
+// with the preconditioner of its own matrix converges in one iteration; with the kept
+// preconditioner of another (a diagonal 1.5 times as large) it takes more.
+TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConverges) {
+  const std::size_t n = 50;
+  const auto tridiagonal = [n](double diagonal, double lower = -1.0, double upper = -0.7) {
+    SparseRows a(n);
+    for (std::size_t r = 0; r < n; ++r) {
+      a.begin_row(r);
+      if (r > 0) a.add(static_cast<long>(r) - 1, lower);
+      a.add(static_cast<long>(r), diagonal + 0.05 * static_cast<double>(r));
+      if (r + 1 < n) a.add(static_cast<long>(r) + 1, upper);  // not symmetric
+    }
+    a.finish();
+    return a;
+  };
+  const SparseRows a1 = tridiagonal(2.5), a2 = tridiagonal(3.75);
+  std::vector<double> b(n);
+  for (std::size_t r = 0; r < n; ++r) b[r] = std::sin(0.4 * static_cast<double>(r)) + 0.3;
+  const auto residual = [&](const SparseRows& a, const std::vector<double>& x) {
+    std::vector<double> ax;
+    a.multiply(x, ax);
+    double r2 = 0.0, b2 = 0.0;
+    for (std::size_t q = 0; q < n; ++q) {
+      r2 += (ax[q] - b[q]) * (ax[q] - b[q]);
+      b2 += b[q] * b[q];
+    }
+    return std::sqrt(r2 / b2);
+  };
+  // ILU directly, and inside block Jacobi (the momentum solver's default): one block here
+  for (const char* pc : {"ilu", "bjacobi"})
+    for (const bool keep : {false, true}) {
+      SCOPED_TRACE(pc);
+      LinearSolverSettings s;
+      s.ksp = "bcgs";
+      s.pc = pc;
+      s.rtol = 1e-10;
+      LinearSolver solver("kept", s);
+      solver.set_matrix(a1, keep);  // the first matrix builds one either way
+      std::vector<double> x(n, 0.0);
+      EXPECT_EQ(solver.solve(b, x).iterations, 1) << keep;
+      solver.set_matrix(a2, keep);
+      std::fill(x.begin(), x.end(), 0.0);
+      const LinearSolveResult r = solver.solve(b, x);
+      EXPECT_TRUE(r.converged) << keep;
+      EXPECT_LT(residual(a2, x), 1e-9) << keep;
+      if (keep) {
+        EXPECT_GT(r.iterations, 1);
+      } else {
+        EXPECT_EQ(r.iterations, 1);
+      }
+      // and back: a matrix set without keeping builds its own again
+      solver.set_matrix(a1, false);
+      std::fill(x.begin(), x.end(), 0.0);
+      EXPECT_EQ(solver.solve(b, x).iterations, 1) << keep;
+      EXPECT_EQ(solver.rebuilt(), 0) << keep;
+    }
+  // A kept preconditioner that no longer serves (another matrix altogether) gets 2 x 1 + 5
+  // iterations, the last solve with its own factors having taken 1; then it is built for the
+  // matrix, and the solve converges in one more, its iterations counting both tries.
+  LinearSolverSettings s;
+  s.ksp = "bcgs";
+  s.pc = "ilu";
+  s.rtol = 1e-10;
+  LinearSolver solver("rebuilt", s);
+  solver.set_matrix(a1);
+  std::vector<double> x(n, 0.0);
+  ASSERT_EQ(solver.solve(b, x).iterations, 1);
+  const SparseRows a3 = tridiagonal(1.2, 0.9, -1.1);
+  solver.set_matrix(a3, true);
+  std::fill(x.begin(), x.end(), 0.0);
+  const LinearSolveResult r = solver.solve(b, x);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(residual(a3, x), 1e-9);
+  EXPECT_EQ(solver.rebuilt(), 1);
+  EXPECT_EQ(r.iterations, 7 + 1);
+  // the rebuilt one is the matrix's own: kept again for the same matrix, one iteration
+  solver.set_matrix(a3, true);
+  std::fill(x.begin(), x.end(), 0.0);
+  EXPECT_EQ(solver.solve(b, x).iterations, 1);
+  EXPECT_EQ(solver.rebuilt(), 1);
 }
 
 /// The 7-point Laplacian on n^3 points with identity rows on the boundary.
