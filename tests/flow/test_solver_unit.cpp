@@ -187,7 +187,7 @@ TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConve
     return std::sqrt(r2 / b2);
   };
   // ILU directly, and inside block Jacobi (the momentum solver's default): one block here
-  for (const char* pc : {"ilu", "bjacobi"})
+  for (const char* pc : {"ilu", "bjacobi"}) {
     for (const bool keep : {false, true}) {
       SCOPED_TRACE(pc);
       LinearSolverSettings s;
@@ -214,6 +214,7 @@ TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConve
       EXPECT_EQ(solver.solve(b, x).iterations, 1) << keep;
       EXPECT_EQ(solver.rebuilt(), 0) << keep;
     }
+  }
   // A kept preconditioner that no longer serves (another matrix altogether) gets 2 x 1 + 5
   // iterations, the last solve with its own factors having taken 1; then it is built for the
   // matrix, and the solve converges in one more, its iterations counting both tries.
