@@ -190,9 +190,10 @@ const bool declared = [] {
                                    "with a fixed viscosity (no turbulence model), a step's outer "
                                    "iterations after the first keep the first one's "
                                    "preconditioner (its ILU factors) instead of factoring each "
-                                   "new matrix; every solve still meets rtol, and one that does "
-                                   "not within 2n + 5 iterations (n: the last solve with its "
-                                   "own factors) is solved again with them"));
+                                   "new matrix; a solve with kept factors that does not meet "
+                                   "rtol within 2n + 5 iterations (n: the most a solve took "
+                                   "with factors of its own matrix) is solved again with new "
+                                   "ones"));
     }
     r.add(std::move(section));
   }

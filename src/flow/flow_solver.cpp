@@ -320,7 +320,7 @@ void FlowSolver::solve_momentum() {
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
     // A step's later outer iterations change the matrix little where the viscosity is fixed
     // (only the convecting fluxes move): with lag_preconditioner they keep the first one's
-    // factorization, and the solve still meets rtol with the new matrix. An eddy viscosity
+    // factorization, and the solve is held to rtol with the new matrix. An eddy viscosity
     // changes the diffusion between outer iterations; on the SST foil's C-grid (cells of
     // aspect ratio 10^4) the kept factors stalled BiCGStab.
     const bool keep =

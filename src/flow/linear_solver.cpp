@@ -74,7 +74,10 @@ struct LinearSolver::Impl {
   Convergence* convergence = nullptr;  ///< the wrapped default test (the KSP owns it), if any
   bool unpreconditioned = false;       ///< the KSP tests the unpreconditioned residual norm
   bool kept = false;                   ///< the preconditioner is one built for an earlier matrix
-  int fresh_iterations = 0;  ///< of the last solve with a preconditioner built for its matrix
+  /// The most iterations a solve took with the preconditioner built for its matrix, since then
+  int fresh_iterations = 0;
+  int max_iterations = 0;  ///< the iteration limit as set up (PETSc options included)
+  int limit = 0;           ///< the iteration limit the KSP holds now
 };
 
 LinearSolver::LinearSolver(std::string name, LinearSolverSettings settings)
@@ -120,6 +123,8 @@ void LinearSolver::reset() {
   impl_->unpreconditioned = false;
   impl_->kept = false;
   impl_->fresh_iterations = 0;
+  impl_->max_iterations = 0;
+  impl_->limit = 0;
 }
 
 void LinearSolver::set_matrix(const SparseRows& m, bool keep_preconditioner) {
@@ -266,8 +271,10 @@ void LinearSolver::set_matrix(const SparseRows& m, bool keep_preconditioner) {
     petsc_check(KSPGetNormType(s.ksp, &norm_type), "KSPGetNormType");
     s.unpreconditioned = norm_type == KSP_NORM_UNPRECONDITIONED;
     PetscReal held = 0.0;
-    petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, nullptr), "KSPGetTolerances");
+    PetscInt held_its = 0;
+    petsc_check(KSPGetTolerances(s.ksp, &held, nullptr, nullptr, &held_its), "KSPGetTolerances");
     s.rtol = static_cast<double>(held);
+    s.max_iterations = s.limit = static_cast<int>(held_its);
     s.ptr = m.ptr();
     s.cols = m.cols();
   }
@@ -279,6 +286,7 @@ void LinearSolver::set_matrix(const SparseRows& m, bool keep_preconditioner) {
   petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
   // still kept if it was already: the preconditioner stays the one built for an earlier matrix
   s.kept = keep;
+  if (!keep) s.fresh_iterations = 0;  // the next solve builds one for this matrix
 }
 
 LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<double>& x,
@@ -288,13 +296,19 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   const double rtol = intermediate && settings_.rtol_intermediate > 0.0
                           ? settings_.rtol_intermediate
                           : settings_.rtol;
-  // A kept preconditioner gets a few more iterations than the last one built for its matrix
-  // took; past them it is rebuilt for this matrix and the solve starts again (below).
-  const int limit = s.kept ? std::min(settings_.max_iterations, 2 * s.fresh_iterations + 5)
-                           : settings_.max_iterations;
-  petsc_check(KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, limit),
-              "KSPSetTolerances");
-  s.rtol = rtol;
+  // The relative tolerance and the iteration limit; the absolute and divergence tolerances
+  // stay those the KSP holds (its settings and PETSc options).
+  const auto hold = [&](double relative, int iterations) {
+    if (relative == s.rtol && iterations == s.limit) return;
+    PetscReal atol = 0.0, dtol = 0.0;
+    petsc_check(KSPGetTolerances(s.ksp, nullptr, &atol, &dtol, nullptr), "KSPGetTolerances");
+    petsc_check(KSPSetTolerances(s.ksp, relative, atol, dtol, iterations), "KSPSetTolerances");
+    s.rtol = relative;
+    s.limit = iterations;
+  };
+  // A kept preconditioner gets a few more iterations than the most a solve took with one built
+  // for its own matrix; past them it is rebuilt for this matrix and the solve starts again.
+  hold(rtol, s.kept ? std::min(s.max_iterations, 2 * s.fresh_iterations + 5) : s.max_iterations);
   // The owned point of each unknown (the identity without a layout).
   const auto point = [&](PetscInt i) {
     return layout_ ? layout_->owned_points()[static_cast<std::size_t>(i)]
@@ -320,11 +334,11 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
     PetscInt its = 0;
     KSPGetIterationNumber(s.ksp, &its);
     earlier = static_cast<int>(its);
-    if (rebuilt_++ == 0) {
+    if (++rebuilt_ == 1 || rebuilt_ % 100 == 0) {
       log().info(
           "linear solver '{}': a kept preconditioner did not converge in {} iterations; "
-          "rebuilt for its matrix (not logged again)",
-          name_, its);
+          "rebuilt for its matrix; {} such solve(s) so far",
+          name_, its, rebuilt_);
     }
     petsc_check(VecGetArray(s.x, &px), "VecGetArray");
     for (PetscInt i = 0; i < s.n; ++i) px[i] = x[point(i)];
@@ -332,9 +346,8 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
     petsc_check(KSPSetReusePreconditioner(s.ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
     petsc_check(KSPSetOperators(s.ksp, s.a, s.a), "KSPSetOperators");
     s.kept = false;
-    petsc_check(
-        KSPSetTolerances(s.ksp, rtol, settings_.atol, PETSC_DEFAULT, settings_.max_iterations),
-        "KSPSetTolerances");
+    s.fresh_iterations = 0;
+    hold(rtol, s.max_iterations);
     if (s.convergence) s.convergence->start = -1.0;
     petsc_check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
     KSPGetConvergedReason(s.ksp, &reason);
@@ -373,7 +386,7 @@ LinearSolveResult LinearSolver::solve(const std::vector<double>& b, std::vector<
   PetscInt its = 0;
   KSPGetIterationNumber(s.ksp, &its);
   r.iterations = earlier + static_cast<int>(its);
-  if (!s.kept) s.fresh_iterations = static_cast<int>(its);
+  if (!s.kept) s.fresh_iterations = std::max(s.fresh_iterations, static_cast<int>(its));
   PetscReal norm = 0.0;
   KSPGetResidualNorm(s.ksp, &norm);
   r.residual = static_cast<double>(norm);

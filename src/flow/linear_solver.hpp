@@ -126,8 +126,8 @@ class LinearSolver {
   /// unconverged; the first and every hundredth are logged as warnings).
   long unconverged() const { return unconverged_; }
   /// Solves whose kept preconditioner (set_matrix's keep_preconditioner) did not converge within
-  /// twice the iterations of the last solve with one built for its matrix, plus 5, and that
-  /// were solved again with one built for theirs (the first is logged).
+  /// twice the most iterations a solve took with one built for its own matrix, plus 5, and that
+  /// were solved again with one built for theirs (the first and every hundredth are logged).
   long rebuilt() const { return rebuilt_; }
 
  private:

@@ -216,29 +216,39 @@ TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConve
     }
   }
   // A kept preconditioner that no longer serves (another matrix altogether) gets 2 x 1 + 5
-  // iterations, the last solve with its own factors having taken 1; then it is built for the
+  // iterations, the most a solve took with its own factors being 1 (a solve of a zero
+  // right-hand side after it, 0 iterations, does not lower that); then it is built for the
   // matrix, and the solve converges in one more, its iterations counting both tries.
-  LinearSolverSettings s;
-  s.ksp = "bcgs";
-  s.pc = "ilu";
-  s.rtol = 1e-10;
-  LinearSolver solver("rebuilt", s);
-  solver.set_matrix(a1);
-  std::vector<double> x(n, 0.0);
-  ASSERT_EQ(solver.solve(b, x).iterations, 1);
   const SparseRows a3 = tridiagonal(1.2, 0.9, -1.1);
-  solver.set_matrix(a3, true);
-  std::fill(x.begin(), x.end(), 0.0);
-  const LinearSolveResult r = solver.solve(b, x);
-  EXPECT_TRUE(r.converged);
-  EXPECT_LT(residual(a3, x), 1e-9);
-  EXPECT_EQ(solver.rebuilt(), 1);
-  EXPECT_EQ(r.iterations, 7 + 1);
-  // the rebuilt one is the matrix's own: kept again for the same matrix, one iteration
-  solver.set_matrix(a3, true);
-  std::fill(x.begin(), x.end(), 0.0);
-  EXPECT_EQ(solver.solve(b, x).iterations, 1);
-  EXPECT_EQ(solver.rebuilt(), 1);
+  for (const char* pc : {"ilu", "bjacobi"}) {
+    SCOPED_TRACE(pc);
+    LinearSolverSettings s;
+    s.ksp = "bcgs";
+    s.pc = pc;
+    s.rtol = 1e-10;
+    LinearSolver solver("rebuilt", s);
+    solver.set_matrix(a1);
+    std::vector<double> x(n, 0.0), zero(n, 0.0), none(n, 0.0);
+    ASSERT_EQ(solver.solve(b, x).iterations, 1);
+    ASSERT_EQ(solver.solve(zero, none).iterations, 0);
+    solver.set_matrix(a3, true);
+    std::fill(x.begin(), x.end(), 0.0);
+    const LinearSolveResult r = solver.solve(b, x);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(residual(a3, x), 1e-9);
+    EXPECT_EQ(solver.rebuilt(), 1);
+    EXPECT_EQ(r.iterations, 7 + 1);
+    // the rebuilt one is the matrix's own: kept again for the same matrix, one iteration
+    solver.set_matrix(a3, true);
+    std::fill(x.begin(), x.end(), 0.0);
+    EXPECT_EQ(solver.solve(b, x).iterations, 1);
+    EXPECT_EQ(solver.rebuilt(), 1);
+    // after reset() the next matrix builds its own, kept or not
+    solver.reset();
+    solver.set_matrix(a1, true);
+    std::fill(x.begin(), x.end(), 0.0);
+    EXPECT_EQ(solver.solve(b, x).iterations, 1);
+  }
 }
 
 /// The 7-point Laplacian on n^3 points with identity rows on the boundary.
