@@ -32,13 +32,17 @@ namespace {
 
 using namespace carena::flow;
 
-void cavity_step(benchmark::State& state) {
-  carena::set_log_level("warn");
-  const int n = static_cast<int>(state.range(0));
+/// The unit cube on n^3 points.
+carena::grid::Block cube(int n) {
   BoxSpec box;
   box.points = {n, n, n};
   box.upper = {1.0, 1.0, 1.0};
   box.thin = false;
+  return make_box(box);
+}
+
+/// Walls at rest, and the lid (jmax) moving at 1 in x.
+std::vector<BoundaryCondition> cavity_walls() {
   std::vector<BoundaryCondition> walls;
   for (const char* face : {"imin", "imax", "jmin", "kmin", "kmax"}) {
     BoundaryCondition w;
@@ -49,6 +53,12 @@ void cavity_step(benchmark::State& state) {
   lid.patch = "jmax";
   lid.velocity = [](const Eigen::Vector3d&, double) { return Eigen::Vector3d(1.0, 0.0, 0.0); };
   walls.push_back(lid);
+  return walls;
+}
+
+void cavity_step(benchmark::State& state) {
+  carena::set_log_level("warn");
+  const int n = static_cast<int>(state.range(0));
   FlowSettings s;
   s.nu = 1.0 / 400.0;
   s.dt = 0.5 / (n - 1);
@@ -56,7 +66,7 @@ void cavity_step(benchmark::State& state) {
   s.momentum.rtol = 1e-6;
   s.pressure.rtol = 1e-6;
   s.pressure.rtol_intermediate = 1e-3;
-  FlowSolver solver(make_box(box), walls, s);
+  FlowSolver solver(cube(n), cavity_walls(), s);
   solver.set_initial({}, {}, 0.0);
   for (int k = 0; k < 2; ++k) solver.step();
   double outer = 0.0, pressure = 0.0, momentum = 0.0, seconds = 0.0;
@@ -105,19 +115,9 @@ BENCHMARK(cavity_step)
 void momentum_assembly(benchmark::State& state) {
   carena::set_log_level("warn");
   const int n = static_cast<int>(state.range(0));
-  BoxSpec box;
-  box.points = {n, n, n};
-  box.upper = {1.0, 1.0, 1.0};
-  box.thin = false;
-  const carena::grid::Block block = make_box(box);
-  std::vector<BoundaryCondition> walls;
-  for (const char* face : {"imin", "imax", "jmin", "jmax", "kmin", "kmax"}) {
-    BoundaryCondition w;
-    w.patch = face;
-    walls.push_back(w);
-  }
+  const carena::grid::Block block = cube(n);
   const Geometry geo(block, Layout(carena::grid::single_block_grid(block)));
-  const BoundaryMap bcs(block, geo, walls);
+  const BoundaryMap bcs(block, geo, cavity_walls());
   const MomentumAssembler assembler(geo, bcs);
   const std::size_t size = geo.layout().size();
   std::array<std::vector<double>, 3> contravariant, previous;

@@ -187,14 +187,17 @@ TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConve
     return std::sqrt(r2 / b2);
   };
   // ILU directly, and inside block Jacobi (the momentum solver's default): one block here
+  const auto settings = [](const char* pc) {
+    LinearSolverSettings s;
+    s.ksp = "bcgs";
+    s.pc = pc;
+    s.rtol = 1e-10;
+    return s;
+  };
   for (const char* pc : {"ilu", "bjacobi"}) {
     for (const bool keep : {false, true}) {
       SCOPED_TRACE(pc);
-      LinearSolverSettings s;
-      s.ksp = "bcgs";
-      s.pc = pc;
-      s.rtol = 1e-10;
-      LinearSolver solver("kept", s);
+      LinearSolver solver("kept", settings(pc));
       solver.set_matrix(a1, keep);  // the first matrix builds one either way
       std::vector<double> x(n, 0.0);
       EXPECT_EQ(solver.solve(b, x).iterations, 1) << keep;
@@ -222,11 +225,7 @@ TEST(LinearSolverLimits, AKeptPreconditionerIsTheEarlierOneAndTheSolveStillConve
   const SparseRows a3 = tridiagonal(1.2, 0.9, -1.1);
   for (const char* pc : {"ilu", "bjacobi"}) {
     SCOPED_TRACE(pc);
-    LinearSolverSettings s;
-    s.ksp = "bcgs";
-    s.pc = pc;
-    s.rtol = 1e-10;
-    LinearSolver solver("rebuilt", s);
+    LinearSolver solver("rebuilt", settings(pc));
     solver.set_matrix(a1);
     std::vector<double> x(n, 0.0), zero(n, 0.0), none(n, 0.0);
     ASSERT_EQ(solver.solve(b, x).iterations, 1);
