@@ -56,6 +56,11 @@ std::vector<BoundaryCondition> cavity_walls() {
   return walls;
 }
 
+/// The grids of every benchmark here: 25^3 = 15.6k, 40^3 = 64k, 64^3 = 262k, 100^3 = 1M points.
+void grid_sizes(benchmark::internal::Benchmark* b) {
+  for (const int n : {25, 40, 64, 100}) b->Arg(n);
+}
+
 void cavity_step(benchmark::State& state) {
   carena::set_log_level("warn");
   const int n = static_cast<int>(state.range(0));
@@ -97,13 +102,10 @@ void cavity_step(benchmark::State& state) {
   }
 }
 
-// 25^3 = 15.6k, 40^3 = 64k, 64^3 = 262k, 100^3 = 1M points; a few steps each (the largest
+// grid_sizes(); a few steps each (the largest
 // takes tens of seconds a step on one core).
 BENCHMARK(cavity_step)
-    ->Arg(25)
-    ->Arg(40)
-    ->Arg(64)
-    ->Arg(100)
+    ->Apply(grid_sizes)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -164,13 +166,7 @@ void momentum_assembly(benchmark::State& state) {
       1e6 * seconds / (points * static_cast<double>(assemblies));
 }
 
-BENCHMARK(momentum_assembly)
-    ->Arg(25)
-    ->Arg(40)
-    ->Arg(64)
-    ->Arg(100)
-    ->Iterations(5)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(momentum_assembly)->Apply(grid_sizes)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 // References for the growth of the cost per point with N that owes nothing to the flow solver's
 // algorithm: on the same n^3 points, the 7-point Laplacian (identity rows on the boundary)
@@ -250,20 +246,8 @@ void reference_amg_solve(benchmark::State& state) {
   state.counters["us_per_point_iteration"] = 1e6 * seconds / (points * iterations);
 }
 
-BENCHMARK(reference_matvec)
-    ->Arg(25)
-    ->Arg(40)
-    ->Arg(64)
-    ->Arg(100)
-    ->Iterations(5)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(reference_amg_solve)
-    ->Arg(25)
-    ->Arg(40)
-    ->Arg(64)
-    ->Arg(100)
-    ->Iterations(3)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(reference_matvec)->Apply(grid_sizes)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(reference_amg_solve)->Apply(grid_sizes)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
