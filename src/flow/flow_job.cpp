@@ -250,6 +250,15 @@ class FlowJob : public Job {
     ctx.summary.set("points", static_cast<double>(solver_->layout().global_unknowns()), "-",
                     "grid points solved for (a point shared by blocks counted once)");
     ctx.summary.set("blocks", static_cast<double>(grid_.blocks.size()), "-", "blocks of the grid");
+    const LinearSolveCounts solves = solver_->linear_solve_counts();
+    ctx.summary.set("linear_solves_unconverged", static_cast<double>(solves.unconverged), "-",
+                    "momentum and pressure solves that stopped at max_iterations short of their "
+                    "rtol (of this run, when resumed)");
+    ctx.summary.set("linear_solves_broken_down", static_cast<double>(solves.breakdowns), "-",
+                    "momentum and pressure solves that BiCGStab broke down in and GMRES took over");
+    ctx.summary.set("preconditioners_rebuilt", static_cast<double>(solves.rebuilt), "-",
+                    "momentum solves whose kept preconditioner (lag_preconditioner) did not "
+                    "converge in time and that were solved again with a new one");
     if (spec_.forces.enabled) forces_.report(ctx, *solver_, grid_);  // collective
     if (bodies) bodies->report(ctx.summary, *body_);
     if (solver_->overset().any()) fringe_.report(ctx.summary, *solver_);

@@ -305,6 +305,20 @@ void FlowSolver::add_transposed_stress() {
   }
 }
 
+LinearSolveCounts FlowSolver::linear_solve_counts() const {
+  LinearSolveCounts counts;
+  const auto add = [&](const LinearSolver& s) {
+    counts.unconverged += s.unconverged();
+    counts.breakdowns += s.breakdowns();
+    counts.rebuilt += s.rebuilt();
+  };
+  for (const auto& s : momentum_solvers_) {
+    if (s) add(*s);
+  }
+  if (projection_) add(projection_->solver());
+  return counts;
+}
+
 void FlowSolver::solve_momentum() {
   std::vector<double> rhs, ax;
   // `residual`: this rank's sum of squares; `measured`: the solvers' own, over every rank

@@ -167,6 +167,14 @@ struct FlowSettings {
                                 .amg_relaxation_order = "auto"};
 };
 
+/// Linear solves of the momentum and pressure equations that did not go as set (LinearSolver's
+/// counts, summed over the solvers, since the solver was constructed).
+struct LinearSolveCounts {
+  long unconverged = 0;  ///< stopped at max_iterations short of their tolerance
+  long breakdowns = 0;   ///< BiCGStab broke down, GMRES took over
+  long rebuilt = 0;      ///< a kept momentum preconditioner rebuilt and the solve redone
+};
+
 struct StepReport {
   long step = 0;
   double time = 0.0;
@@ -229,6 +237,7 @@ class FlowSolver {
   /// The overset connectivity of the grid (empty without Overset patches) and its rows.
   const overset::Connectivity& connectivity() const { return connectivity_; }
   const OversetRows& overset() const { return overset_; }
+  LinearSolveCounts linear_solve_counts() const;
   /// The regions the grids' inner fringes enclose (each balanced by itself in the fringe mass
   /// balance and the conservative correction: one per body or better grid a grid surrounds).
   int fringe_regions() const;

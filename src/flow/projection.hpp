@@ -105,6 +105,8 @@ class Projection {
   int fringe_regions() const { return regions_; }
   /// The last correction p'.
   const std::vector<double>& correction() const { return dp_; }
+  /// The pressure-correction solver (its counts of unconverged and broken-down solves).
+  const LinearSolver& solver() const { return solver_; }
 
  private:
   /// The regions enclosed by inner fringes: each 6-connected set of a grid's inner receptors and

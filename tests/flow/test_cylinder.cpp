@@ -43,6 +43,9 @@ namespace fs = std::filesystem;
 struct Shedding {
   double strouhal = 0.0, drag = 0.0, lift = 0.0;
   fs::path output;
+  /// Momentum and pressure solves that stopped short of their tolerance: none, in every run
+  /// (a validation figure from unconverged linear solves would not be the scheme's).
+  double unconverged = 0.0;
 };
 
 std::string row(const std::string& what, const Shedding& s) {
@@ -62,9 +65,10 @@ void report(const std::string& intro, const std::vector<std::pair<std::string, S
       "| required (full form) | 0.164 +- 2 % | 1.31 - 1.37 | 0.30 - 0.35 |\n\n"
       "![force coefficients](cylinder_re100_forces.png)\n";
   const fs::path dir = testing::write_validation_section("flow_cylinder", md);
-  if (!dir.empty() && !runs.empty())
+  if (!dir.empty() && !runs.empty()) {
     fs::copy_file(runs.front().second.output / "forces.png", dir / "cylinder_re100_forces.png",
                   fs::copy_options::overwrite_existing);
+  }
 }
 
 Shedding run(const std::string& case_name, const std::string& tag,
@@ -79,7 +83,9 @@ Shedding run(const std::string& case_name, const std::string& tag,
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Shedding s{testing::summary_value(json, "strouhal"),
              testing::summary_value(json, "mean_drag_coefficient"),
-             testing::summary_value(json, "lift_amplitude"), dir};
+             testing::summary_value(json, "lift_amplitude"), dir,
+             testing::summary_value(json, "linear_solves_unconverged")};
+  EXPECT_EQ(s.unconverged, 0.0) << tag;
   std::printf("%s: St %.4f, mean Cd %.4f, lift amplitude %.4f\n", tag.c_str(), s.strouhal, s.drag,
               s.lift);
   return s;
