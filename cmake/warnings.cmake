@@ -14,8 +14,10 @@ function(carena_set_warnings target)
       -Wno-stringop-overread)
   endif()
   if(CARENA_SANITIZE)
+    # -g1: line tables only (the sanitizers' reports name file and line; no variables), which
+    # the sanitizer build in CI compiles and links faster than with the full -g of Debug.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-      -fno-sanitize-recover=undefined)
+      -fno-sanitize-recover=undefined -g1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -5,8 +5,11 @@ set(_turbulence_env "")
 if(CARENA_SANITIZE)
   set(_turbulence_env "ASAN_OPTIONS=detect_leaks=0")
 endif()
+# COST: its slowest test (SST around a moving overset grid) takes 4 s in a Release build and
+# 110 s under the sanitizers, where it would otherwise start last and run alone.
 carena_add_gtest(test_turbulence LABELS unit SOURCES test_wall_distance.cpp test_sst.cpp test_ddes.cpp
-  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env})
+  PARTS core grid parallel io forces motion flow overset turbulence ENVIRONMENT ${_turbulence_env}
+  COST 5)
 
 # The NASA TMR flat plate end to end (cases/flatplate_sst.toml); the full form runs three grids
 # (about 6 minutes on one core).
