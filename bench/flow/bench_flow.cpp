@@ -2,7 +2,8 @@
 // 16k to 1M points the pressure-solver iterations stay bounded and the cost grows no faster
 // than N^1.1). Case: a lid-driven cubic cavity at Re 400 (walls only, the pinned pressure
 // correction), n^3 points, dt = 0.5 h (a Courant number of about 0.5 under the lid), started
-// from rest with two untimed steps; each timed iteration is one step with its outer iterations.
+// from rest with two untimed steps, then three timed ones (steps with their outer iterations);
+// one sample runs cavities(n) such cavities, as many as make every grid's sample as long.
 // The linear solvers' settings are those cases/cavity_re100.toml runs with: rtol 1e-6 for the
 // momentum and the pressure, the pressure's intermediate solves at the case file's default
 // rtol_intermediate 1e-3 (since 2026-12-25; before, every pressure solve went to 1e-6).
@@ -61,6 +62,15 @@ void grid_sizes(benchmark::internal::Benchmark* b) {
   for (const int n : {25, 40, 64, 100}) b->Arg(n);
 }
 
+/// The cavities one sample of cavity_step runs on n^3 points: as many as make its timed work
+/// (3 steps each) that of one 1M-point cavity (64 at 15.6k points, 16 at 64k, 4 at 262k), so
+/// that on a shared machine every grid's sample averages over the other load alike. (Until
+/// 2026-12-25 a sample was one cavity: 0.1 s of processor time at 15.6k points against 13 s at
+/// 1M, and the fastest of such short samples could fall wholly in a quiet moment.)
+int cavities(int n) {
+  return std::max(1, static_cast<int>(std::lround(std::pow(100.0 / n, 3))));
+}
+
 void cavity_step(benchmark::State& state) {
   carena::set_log_level("warn");
   const int n = static_cast<int>(state.range(0));
@@ -71,42 +81,53 @@ void cavity_step(benchmark::State& state) {
   s.momentum.rtol = 1e-6;
   s.pressure.rtol = 1e-6;
   s.pressure.rtol_intermediate = 1e-3;
-  FlowSolver solver(cube(n), cavity_walls(), s);
-  solver.set_initial({}, {}, 0.0);
-  for (int k = 0; k < 2; ++k) solver.step();
-  double outer = 0.0, pressure = 0.0, momentum = 0.0, seconds = 0.0;
+  const carena::grid::Block block = cube(n);
+  double outer = 0.0, pressure = 0.0, momentum = 0.0, seconds = 0.0, points = 0.0;
   long steps = 0;
-  const std::map<std::string, carena::Timers::Record> untimed = solver.timers().records();
-  for (auto _ : state) {
-    // processor time: on a shared machine the wall clock also counts waiting for a core
-    const std::clock_t start = std::clock();
-    const StepReport r = solver.step();
-    seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-    outer += r.outer;
-    pressure += r.pressure_iterations;  // of the last outer iteration
-    momentum += r.momentum_iterations;
-    ++steps;
+  std::map<std::string, double> stages;
+  for ([[maybe_unused]] auto _ : state) {
+    for (int cavity = 0; cavity < cavities(n); ++cavity) {
+      // the set-up and the first two steps (from rest) untimed, each cavity alike
+      FlowSolver solver(block, cavity_walls(), s);
+      solver.set_initial({}, {}, 0.0);
+      for (int k = 0; k < 2; ++k) solver.step();
+      const std::map<std::string, carena::Timers::Record> untimed = solver.timers().records();
+      for (int k = 0; k < 3; ++k) {
+        // processor time: on a shared machine the wall clock also counts waiting for a core
+        const std::clock_t start = std::clock();
+        const StepReport r = solver.step();
+        seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+        outer += r.outer;
+        pressure += r.pressure_iterations;  // of the last outer iteration
+        momentum += r.momentum_iterations;
+        ++steps;
+      }
+      for (const auto& [name, record] : solver.timers().records()) {
+        const auto before = untimed.find(name);
+        stages[name] += record.seconds - (before == untimed.end() ? 0.0 : before->second.seconds);
+      }
+      points = static_cast<double>(solver.layout().size());
+    }
   }
-  const double points = static_cast<double>(solver.layout().size());
+  const auto per_step = [&](double v) { return v / static_cast<double>(steps); };
   state.counters["points"] = points;
-  state.counters["outer_per_step"] = outer / static_cast<double>(steps);
-  state.counters["pressure_iterations"] = pressure / static_cast<double>(steps);
-  state.counters["momentum_iterations"] = momentum / static_cast<double>(steps);
-  state.counters["us_per_point_step"] = 1e6 * seconds / (points * static_cast<double>(steps));
+  state.counters["cavities"] = cavities(n);
+  state.counters["outer_per_step"] = per_step(outer);
+  state.counters["pressure_iterations"] = per_step(pressure);
+  state.counters["momentum_iterations"] = per_step(momentum);
+  state.counters["us_per_point_step"] = 1e6 * per_step(seconds) / points;
   // Each stage's share, from its wall-clock timer (the timed steps only), in the same unit;
   // wall clock, so on a shared machine they need not add up to the processor-time total.
-  for (const auto& [name, record] : solver.timers().records()) {
-    const auto before = untimed.find(name);
-    const double spent = record.seconds - (before == untimed.end() ? 0.0 : before->second.seconds);
-    state.counters["us_" + name] = 1e6 * spent / (points * static_cast<double>(steps));
+  for (const auto& [name, spent] : stages) {
+    state.counters["us_" + name] = 1e6 * per_step(spent) / points;
   }
 }
 
-// grid_sizes(); a few steps each (the largest
-// takes tens of seconds a step on one core).
+// grid_sizes(); one sample is cavities(n) cavities of 3 timed steps each (the largest takes
+// seconds a step on one core).
 BENCHMARK(cavity_step)
     ->Apply(grid_sizes)
-    ->Iterations(3)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -151,7 +172,7 @@ void momentum_assembly(benchmark::State& state) {
   assemble_all();  // the vectors' first allocation
   double seconds = 0.0;
   long assemblies = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const std::clock_t start = std::clock();
     assemble_all();
     seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
@@ -207,7 +228,7 @@ void reference_matvec(benchmark::State& state) {
   for (std::size_t q = 0; q < x.size(); ++q) x[q] = 1.0 + 1e-3 * static_cast<double>(q % 97);
   double seconds = 0.0;
   long products = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const std::clock_t start = std::clock();
     for (int r = 0; r < 20; ++r) a.multiply(x, y);
     seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
@@ -233,7 +254,7 @@ void reference_amg_solve(benchmark::State& state) {
   for (std::size_t q = 0; q < b.size(); ++q) b[q] = std::sin(0.37 * static_cast<double>(q));
   (void)solver.solve(b, x);  // the set-up
   double seconds = 0.0, iterations = 0.0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     std::fill(x.begin(), x.end(), 0.0);
     const std::clock_t start = std::clock();
     const auto r = solver.solve(b, x);
