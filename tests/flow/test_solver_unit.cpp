@@ -568,6 +568,43 @@ TEST(FlowSolver, ReportedResidualsHoldTheOuterIterations) {
   EXPECT_EQ(outer[2], s.max_outer);
 }
 
+// linear_solve_counts() sums the momentum solvers' and the pressure solver's counts (summary.json
+// reports them): none at the channel's settings; a momentum or a pressure solver held to one
+// iteration at rtol 1e-14 stops short in every step, and each shows in the sum. The momentum
+// solves of a step's second outer iteration keep the first one's factors
+// (lag_preconditioner), fall short of the tolerance in that one iteration and are rebuilt.
+TEST(FlowSolver, LinearSolveCountsHoldTheMomentumAndThePressureSolves) {
+  const grid::Block block = channel({6, 17, 2});
+  const auto counts = [&](int momentum_limit, int pressure_limit) {
+    FlowSettings s = channel_settings();
+    s.max_outer = 2;
+    if (momentum_limit > 0) {
+      s.momentum.rtol = 1e-14;
+      s.momentum.max_iterations = momentum_limit;
+    }
+    if (pressure_limit > 0) {
+      s.pressure.rtol = 1e-14;
+      s.pressure.rtol_intermediate = 0.0;
+      s.pressure.max_iterations = pressure_limit;
+    }
+    FlowSolver f(block, {channel_walls()}, s);
+    f.set_initial({}, {}, 0.0);
+    for (auto& v : f.source()[0]) v = 2.0;
+    for (int i = 0; i < 3; ++i) (void)f.step();
+    return f.linear_solve_counts();
+  };
+  const LinearSolveCounts plain = counts(0, 0);
+  EXPECT_EQ(plain.unconverged, 0);
+  EXPECT_EQ(plain.rebuilt, 0);
+  EXPECT_EQ(plain.breakdowns, 0);
+  const LinearSolveCounts momentum = counts(1, 0);
+  EXPECT_GE(momentum.unconverged, 3);  // the x component's solve, at least once a step
+  EXPECT_GE(momentum.rebuilt, 3);      // once a step at least: the second outer iteration's
+  const LinearSolveCounts pressure = counts(0, 1);
+  EXPECT_GE(pressure.unconverged, 3);
+  EXPECT_EQ(pressure.rebuilt, 0);
+}
+
 // Diverging runs stop with the step, block and point: a NaN planted in the initial field is
 // found where it is, and a speed above flow.velocity_limit names the fastest point.
 TEST(FlowSolver, DivergenceNamesStepBlockAndPoint) {
