@@ -3,13 +3,14 @@
 // than N^1.1). Case: a lid-driven cubic cavity at Re 400 (walls only, the pinned pressure
 // correction), n^3 points, dt = 0.5 h (a Courant number of about 0.5 under the lid), started
 // from rest with two untimed steps, then three timed ones (steps with their outer iterations);
-// one sample runs cavities(n) such cavities, as many as make every grid's sample as long.
+// one sample runs cavities(n) such cavities, as many as give every grid's sample the same timed
+// work (point-steps).
 // The linear solvers' settings are those cases/cavity_re100.toml runs with: rtol 1e-6 for the
 // momentum and the pressure, the pressure's intermediate solves at the case file's default
 // rtol_intermediate 1e-3 (since 2026-12-25; before, every pressure solve went to 1e-6).
-// Counters: points, outer iterations per step, pressure and momentum Krylov iterations per outer
-// iteration, processor microseconds per point and step (the figure to compare across sizes),
-// and each stage's wall-clock microseconds per point and step (us_<stage>).
+// Counters: points, cavities per sample, outer iterations per step, pressure and momentum Krylov
+// iterations per outer iteration, processor microseconds per point and step (the figure to compare
+// across sizes), and each stage's wall-clock microseconds per point and step (us_<stage>).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

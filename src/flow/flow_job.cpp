@@ -254,11 +254,13 @@ class FlowJob : public Job {
     ctx.summary.set("linear_solves_unconverged", static_cast<double>(solves.unconverged), "-",
                     "momentum and pressure solves that stopped at max_iterations short of their "
                     "rtol (of this run, when resumed)");
-    ctx.summary.set("linear_solves_broken_down", static_cast<double>(solves.breakdowns), "-",
-                    "momentum and pressure solves that BiCGStab broke down in and GMRES took over");
+    ctx.summary.set(
+        "linear_solves_broken_down", static_cast<double>(solves.breakdowns), "-",
+        "momentum and pressure solves that BiCGStab broke down in and GMRES took over (of "
+        "this run, when resumed)");
     ctx.summary.set("preconditioners_rebuilt", static_cast<double>(solves.rebuilt), "-",
-                    "momentum solves whose kept preconditioner (lag_preconditioner) did not "
-                    "converge in time and that were solved again with a new one");
+                    "momentum solves that failed with the kept preconditioner (lag_preconditioner) "
+                    "and were solved again with a new one (of this run, when resumed)");
     if (spec_.forces.enabled) forces_.report(ctx, *solver_, grid_);  // collective
     if (bodies) bodies->report(ctx.summary, *body_);
     if (solver_->overset().any()) fringe_.report(ctx.summary, *solver_);

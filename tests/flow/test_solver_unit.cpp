@@ -570,12 +570,23 @@ TEST(FlowSolver, ReportedResidualsHoldTheOuterIterations) {
 
 // linear_solve_counts() sums the momentum solvers' and the pressure solver's counts (summary.json
 // reports them): none at the channel's settings; a momentum or a pressure solver held to one
-// iteration at rtol 1e-14 stops short in every step, and each shows in the sum. The momentum
-// solves of a step's second outer iteration keep the first one's factors
-// (lag_preconditioner), fall short of the tolerance in that one iteration and are rebuilt.
+// iteration at rtol 1e-14 stops short in both outer iterations of every step, and each shows
+// in the sum. The momentum solves of a step's second outer iteration keep the first one's
+// factors (lag_preconditioner), fall short in that one iteration and are rebuilt: once a step
+// where the three components share one solver (the x component's solve; y and z then find
+// factors of their own matrix), once a step for each where a symmetry plane gives every
+// component its own (a source in all three makes every solve a real one).
 TEST(FlowSolver, LinearSolveCountsHoldTheMomentumAndThePressureSolves) {
-  const grid::Block block = channel({6, 17, 2});
-  const auto counts = [&](int momentum_limit, int pressure_limit) {
+  const auto counts = [](int momentum_limit, int pressure_limit, bool symmetry) {
+    grid::Block block = channel({6, 17, 2});
+    std::vector<BoundaryCondition> conditions{channel_walls()};
+    if (symmetry) {
+      block.set_face(grid::Face::JMax, grid::BoundaryKind::Symmetry, "mid");
+      BoundaryCondition mid;
+      mid.patch = "mid";
+      mid.kind = grid::BoundaryKind::Symmetry;
+      conditions.push_back(mid);
+    }
     FlowSettings s = channel_settings();
     s.max_outer = 2;
     if (momentum_limit > 0) {
@@ -587,22 +598,30 @@ TEST(FlowSolver, LinearSolveCountsHoldTheMomentumAndThePressureSolves) {
       s.pressure.rtol_intermediate = 0.0;
       s.pressure.max_iterations = pressure_limit;
     }
-    FlowSolver f(block, {channel_walls()}, s);
+    FlowSolver f(block, conditions, s);
     f.set_initial({}, {}, 0.0);
-    for (auto& v : f.source()[0]) v = 2.0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (auto& v : f.source()[c]) v = symmetry || c == 0 ? 2.0 : 0.0;
+    }
     for (int i = 0; i < 3; ++i) (void)f.step();
     return f.linear_solve_counts();
   };
-  const LinearSolveCounts plain = counts(0, 0);
+  const LinearSolveCounts plain = counts(0, 0, false);
   EXPECT_EQ(plain.unconverged, 0);
   EXPECT_EQ(plain.rebuilt, 0);
   EXPECT_EQ(plain.breakdowns, 0);
-  const LinearSolveCounts momentum = counts(1, 0);
-  EXPECT_GE(momentum.unconverged, 3);  // the x component's solve, at least once a step
-  EXPECT_GE(momentum.rebuilt, 3);      // once a step at least: the second outer iteration's
-  const LinearSolveCounts pressure = counts(0, 1);
-  EXPECT_GE(pressure.unconverged, 3);
-  EXPECT_EQ(pressure.rebuilt, 0);
+  const LinearSolveCounts momentum = counts(1, 0, false);
+  EXPECT_GE(momentum.unconverged, 6);  // the x component's, in both outer iterations
+  EXPECT_EQ(momentum.rebuilt, 3);
+  EXPECT_EQ(momentum.breakdowns, 0);
+  const LinearSolveCounts own = counts(1, 0, true);
+  EXPECT_GE(own.unconverged, 18);  // every component's, in both outer iterations
+  EXPECT_EQ(own.rebuilt, 9);
+  EXPECT_EQ(own.breakdowns, 0);
+  // (the channel's x-driven flow leaves the pressure at round-off; the y source needs one)
+  const LinearSolveCounts pressure = counts(0, 1, true);
+  EXPECT_GE(pressure.unconverged, 6);  // both pressure solves of every step
+  EXPECT_EQ(pressure.breakdowns, 0);
 }
 
 // Diverging runs stop with the step, block and point: a NaN planted in the initial field is
