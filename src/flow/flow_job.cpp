@@ -81,8 +81,9 @@ class FlowJob : public Job {
       }
     }
     // Under mpirun: the blocks over the ranks (a lone block cut into one part per rank along
-    // its longest direction that is not periodic, unless flow.grid.split cuts it already).
-    // (Overset grids: their blocks cut where the ranks need it, the assembly on the uncut grid.)
+    // its longest direction that is not periodic, unless flow.grid.split cuts it already;
+    // several blocks cut where the ranks need it to balance, overset grids with the assembly
+    // on the uncut grid).
     const ProcessGroup& group = process_group();
     Distribution dist;
     read_overset_case(config, grid_, spec_);
@@ -93,10 +94,11 @@ class FlowJob : public Job {
     }
     spec_.settings.more_motions = read_frames(config, spec_, grid_, body_ != nullptr, frames_text_);
     if (group.size > 1) {
-      if (has_overset_patches(grid_)) {
-        cut_for_ranks(grid_, spec_.settings, group.size, dist);
-      } else if (grid_.blocks.size() == 1 && spec_.split == std::array<int, 3>{1, 1, 1}) {
+      const bool overset = has_overset_patches(grid_);
+      if (!overset && grid_.blocks.size() == 1) {
         cut_lone_block_for_ranks(grid_, spec_.settings, group.size);
+      } else {
+        cut_for_ranks(grid_, spec_.settings, group.size, dist, overset);
       }
       decomposition_ = parallel::decompose(grid_, group.size);
       dist.comm = MPI_COMM_WORLD;

@@ -52,7 +52,8 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
                   "wall time of the domain connectivity");
 }
 
-void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist) {
+void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist,
+                   bool overset) {
   const auto parts = parallel::balancing_cuts(grid, ranks);
   std::string cuts;
   for (std::size_t b = 0; b < parts.size(); ++b) {
@@ -78,6 +79,11 @@ void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribu
         pieces.push_back(static_cast<int>(gb));
     }
     more.blocks = pieces;
+  }
+  if (!overset) {
+    log().info("blocks cut for {} ranks: {} ({} blocks, {} before)", ranks, cuts,
+               grid.blocks.size(), uncut->blocks.size());
+    return;
   }
   dist.uncut = std::move(uncut);
   dist.origin = std::move(origin);

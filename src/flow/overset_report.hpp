@@ -27,17 +27,19 @@ void read_overset_case(Case& config, const grid::Grid& grid, FlowCaseSpec& spec)
 /// into <output>/overset when `write_csv`, and puts the counts into summary.json.
 void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_csv);
 
-/// What a checkpoint's fields depend on beyond the flow settings: the overset settings, the
-/// blocks' ranks and groups, the moving blocks and the blocks' positions as built.
-/// Under mpirun: an overset grid's blocks cut so that `ranks` ranks balance
-/// (parallel::balancing_cuts), the uncut grid and the pieces' origins in `dist` (the assembly
-/// keeps working on the uncut grid) and the moving blocks renumbered onto their pieces. Logs
-/// what it cut; leaves everything as it is when the blocks balance already.
-void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist);
+/// Under mpirun: a grid's blocks cut so that `ranks` ranks balance (parallel::balancing_cuts;
+/// blocks joined by interfaces are cut with their interfaces) and the moving blocks renumbered
+/// onto their pieces. For an overset grid (`overset`) the uncut grid and the pieces' origins go
+/// into `dist`: the assembly keeps working on the uncut grid. Logs what it cut; leaves
+/// everything as it is when the blocks balance already.
+void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist,
+                   bool overset);
 /// A grid of one block (not overset) under mpirun: the block cut into one part per rank along
 /// its longest direction that is not periodic; the motions that moved it move every part.
 void cut_lone_block_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks);
 
+/// What a checkpoint's fields depend on beyond the flow settings: the overset settings, the
+/// blocks' ranks and groups, the moving blocks and the blocks' positions as built.
 std::string overset_state_text(const FlowSettings& settings, const grid::Grid& grid);
 
 /// The velocity at the start of a step, to measure its change over the step.

@@ -90,13 +90,7 @@ std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks
   const std::size_t nb = grid.blocks.size();
   std::vector<std::array<int, 3>> parts(nb, {1, 1, 1});
   std::vector<int> count(nb, 1), direction(nb, -1);
-  for (std::size_t b = 0; b < nb; ++b) {
-    const grid::Block& block = grid.blocks[b];
-    const bool joined =
-        std::any_of(block.patches().begin(), block.patches().end(),
-                    [](const grid::Patch& p) { return p.kind == grid::BoundaryKind::Interface; });
-    if (!joined) direction[b] = cut_direction(block);
-  }
+  for (std::size_t b = 0; b < nb; ++b) direction[b] = cut_direction(grid.blocks[b]);
   const auto pieces = [&] {
     std::vector<double> out;
     for (std::size_t b = 0; b < nb; ++b) {

@@ -32,7 +32,8 @@ int cut_direction(const grid::Block& block);
 /// `ranks` within `target` (the busiest rank's points over the mean): the block with the
 /// largest pieces gets one more part along its longest direction that is not periodic, until
 /// the balance is met or that block cannot be cut further (at least 3 points a part; blocks
-/// with interfaces of their own stay whole). All {1, 1, 1} when the blocks balance as they are.
+/// joined by interfaces are cut like any other, grid::split_grid cutting their interfaces with
+/// them). All {1, 1, 1} when the blocks balance as they are.
 std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks,
                                                double target = 1.1);
 

@@ -82,6 +82,43 @@ TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
   EXPECT_LT(d[1], 1e-10);
 }
 
+// The two blocks of the skewed cube, the second turned in index space, cut again
+// (grid::split_grid): one of them whole against a cut one, both cut across each other's cut
+// planes, so that pieces of the interface of two orientations join pieces of the other side.
+// Every cut gives the one-block answer.
+TEST(MultiBlock, JoinedBlocksCutAgainMatchOneBlock) {
+  const test::Manufactured m;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  const auto run = [&](const grid::Grid& g) {
+    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
+    s->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                   [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    s->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    for (int k = 0; k < 3; ++k) s->step();
+    return s;
+  };
+  const grid::Block cube = test::skewed_cube(11);
+  grid::Grid one;
+  one.blocks.push_back(cube);
+  const auto ref = run(one);
+  const grid::Grid turned = test::turn_block(grid::split_block(cube, {2, 1, 1}), 1);
+  for (const auto& parts : std::vector<std::vector<std::array<int, 3>>>{
+           {{1, 1, 1}, {3, 1, 1}}, {{1, 2, 1}, {2, 1, 2}}, {{2, 3, 1}, {1, 2, 1}}}) {
+    const grid::Grid cut = grid::split_grid(turned, parts);
+    const auto s = run(cut);
+    EXPECT_EQ(s->layout().unknowns(), ref->layout().unknowns());
+    const auto d = difference(*ref, *s);
+    std::printf("%zu blocks: du %.3e dp %.3e\n", cut.blocks.size(), d[0], d[1]);
+    EXPECT_LT(d[0], 1e-10);
+    EXPECT_LT(d[1], 1e-10);
+  }
+}
+
 // The lid-driven cavity (walls, Neumann pressure, pinned level, a periodic thin direction) on
 // 2 x 2 blocks meeting at the centre: the one-block answer after a few steps.
 TEST(MultiBlock, CavityOnFourBlocksMatchesOneBlock) {

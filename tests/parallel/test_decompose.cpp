@@ -3,7 +3,10 @@
 // point at the recorded origins, their interfaces match, and the chosen cuts meet the balance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "grid/interfaces.hpp"
@@ -66,11 +69,80 @@ TEST(SplitGrid, PiecesReproduceTheirBlockAtTheirOrigins) {
   }
 }
 
-TEST(SplitGrid, BlocksJoinedByInterfacesStayWhole) {
-  grid::Grid g = grid::split_block(box("a", {9, 5, 3}, 0.0), {2, 1, 1});
+/// The kinds of the patches on a block's face that hold face point p (i, j, k).
+std::vector<BoundaryKind> kinds_at(const Block& b, Face f, const std::array<int, 3>& p) {
+  std::vector<BoundaryKind> out;
+  for (const auto& patch : b.patches()) {
+    if (patch.face != f) continue;
+    const auto r = grid::patch_range(b, patch);
+    bool in = true;
+    for (std::size_t d = 0; d < 3; ++d) in = in && p[d] >= r[d][0] && p[d] <= r[d][1];
+    if (in && std::find(out.begin(), out.end(), patch.kind) == out.end()) out.push_back(patch.kind);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Every face point of every piece has the patch kinds its point in the uncut block has on that
+/// face (an interface where the piece's face is a cut plane), and the cut grid's interfaces
+/// match point for point.
+void expect_faces_kept(const grid::Grid& uncut, const grid::Grid& cut,
+                       const std::vector<grid::BlockOrigin>& origin) {
+  for (std::size_t b = 0; b < cut.blocks.size(); ++b) {
+    const Block& piece = cut.blocks[b];
+    const grid::BlockOrigin& o = origin[b];
+    const Block& from = uncut.blocks[static_cast<std::size_t>(o.block)];
+    for (int f = 0; f < 6; ++f) {
+      const auto face = static_cast<Face>(f);
+      const auto d = static_cast<std::size_t>(grid::face_direction(face));
+      const int at = grid::face_is_max(face) ? piece.dim(static_cast<int>(d)) - 1 : 0;
+      const bool outer =
+          o.offset[d] + at == (grid::face_is_max(face) ? from.dim(static_cast<int>(d)) - 1 : 0);
+      for (int k = 0; k < piece.nk(); ++k) {
+        for (int j = 0; j < piece.nj(); ++j) {
+          for (int i = 0; i < piece.ni(); ++i) {
+            const std::array<int, 3> p{i, j, k};
+            if (p[d] != at) continue;
+            const std::array<int, 3> q{o.offset[0] + i, o.offset[1] + j, o.offset[2] + k};
+            const auto want = outer ? kinds_at(from, face, q)
+                                    : std::vector<BoundaryKind>{BoundaryKind::Interface};
+            ASSERT_EQ(kinds_at(piece, face, p), want)
+                << piece.name() << " face " << f << " point " << i << " " << j << " " << k;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_NO_THROW((void)grid::match_interfaces(cut));
+}
+
+// Blocks joined by interfaces are cut with them: each piece of an interface joins the pieces of
+// the partner that hold its image, whether one side is cut or both, in any direction.
+TEST(SplitGrid, BlocksJoinedByInterfacesAreCutWithThem) {
+  grid::Grid g = grid::split_block(box("a", {13, 9, 7}, 0.0), {2, 1, 1});
   g.blocks.push_back(box("b", {9, 5, 3}, 20.0));
-  // joined blocks cannot be cut, nor can a block joined to a cut one stay
-  EXPECT_THROW((void)grid::split_grid(g, {{1, 2, 1}, {1, 1, 1}, {1, 1, 1}}), Error);
+  for (const auto& parts :
+       std::vector<std::vector<std::array<int, 3>>>{{{1, 2, 1}, {1, 1, 1}, {1, 1, 1}},
+                                                    {{1, 1, 1}, {2, 1, 3}, {2, 1, 1}},
+                                                    {{3, 2, 1}, {1, 4, 3}, {1, 1, 1}},
+                                                    {{2, 1, 1}, {3, 1, 1}, {1, 1, 1}}}) {
+    std::vector<grid::BlockOrigin> origin;
+    const grid::Grid cut = grid::split_grid(g, parts, &origin);
+    std::size_t count = 0;
+    for (const auto& p : parts) count += static_cast<std::size_t>(p[0] * p[1] * p[2]);
+    ASSERT_EQ(cut.blocks.size(), count);
+    expect_faces_kept(g, cut, origin);
+  }
+  // a partner the grid does not have is named
+  grid::Grid bad = g;
+  bad.blocks[0].patches().back().kind = BoundaryKind::Interface;
+  bad.blocks[0].patches().back().neighbour_block = 7;
+  try {
+    (void)grid::split_grid(bad, {{2, 1, 1}, {1, 1, 1}, {1, 1, 1}});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("which the grid lacks"), std::string::npos) << e.what();
+  }
   // cutting another block renumbers the joined pair's interfaces
   const grid::Grid cut = grid::split_grid(g, {{1, 1, 1}, {1, 1, 1}, {2, 1, 1}});
   EXPECT_EQ(cut.blocks.size(), 4u);
@@ -97,12 +169,17 @@ TEST(BalancingCuts, CutTheLargeBlockUntilTheRanksBalance) {
   even.blocks.push_back(box("a", {21, 21, 3}, 0.0));
   even.blocks.push_back(box("b", {21, 21, 3}, 30.0));
   for (const auto& p : balancing_cuts(even, 2)) EXPECT_EQ(p, (std::array<int, 3>{1, 1, 1}));
-  // a block joined to another by an interface stays whole, even if the balance suffers
+  // blocks joined by an interface are cut like any other
   grid::Grid joined = grid::split_block(box("a", {41, 41, 3}, 0.0), {2, 1, 1});
   joined.blocks.push_back(box("b", {9, 9, 3}, 60.0));
   const auto parts = balancing_cuts(joined, 4);
-  EXPECT_EQ(parts[0], (std::array<int, 3>{1, 1, 1}));
-  EXPECT_EQ(parts[1], (std::array<int, 3>{1, 1, 1}));
+  EXPECT_NE(parts[0], (std::array<int, 3>{1, 1, 1}));
+  EXPECT_NE(parts[1], (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(parts[2], (std::array<int, 3>{1, 1, 1}));
+  std::vector<grid::BlockOrigin> origin;
+  const grid::Grid cut = grid::split_grid(joined, parts, &origin);
+  EXPECT_LE(decompose(cut, 4).imbalance(), 1.1);
+  expect_faces_kept(joined, cut, origin);
 }
 
 }  // namespace

@@ -166,6 +166,48 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
   EXPECT_LT(d[1], 1e-10);
 }
 
+// The skewed cube in three blocks, the last two turned in index space, over the ranks: three
+// blocks do not balance over two ranks, so parallel::balancing_cuts cuts them, interfaces and
+// all (grid::split_grid), and pieces of the interfaces of two orientations join pieces on
+// other ranks.
+TEST(MpiFlow, JoinedBlocksCutForTheRanksMatchOneProcess) {
+  if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const test::Manufactured m;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  const grid::Block cube = test::skewed_cube(13);
+  grid::Grid one;
+  one.blocks.push_back(cube);
+  const grid::Grid three =
+      test::turn_block(test::turn_block(grid::split_block(cube, {3, 1, 1}), 1), 2, true);
+  const auto parts = parallel::balancing_cuts(three, world_size());
+  const grid::Grid cut = grid::split_grid(three, parts);
+  ASSERT_GT(cut.blocks.size(), three.blocks.size());
+  EXPECT_LE(parallel::decompose(cut, world_size()).imbalance(), 1.1);
+  const auto start = [&](FlowSolver& s) {
+    s.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                  [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    s.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+  };
+  FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
+  FlowSolver par(cut, {bc}, test::tight_settings(m.nu, 0.02), over_world(cut));
+  start(serial);
+  start(par);
+  for (int k = 0; k < 3; ++k) {
+    serial.step();
+    par.step();
+  }
+  const auto d = difference(serial, par);
+  std::printf("skewed cube, 3 blocks cut into %zu over the ranks: du %.3e dp %.3e\n",
+              cut.blocks.size(), d[0], d[1]);
+  EXPECT_LT(d[0], 1e-10);
+  EXPECT_LT(d[1], 1e-10);
+}
+
 // The p' system with the boundary points' rows taken out (Projection::eliminate_boundary_rows)
 // over the ranks: a boundary point that another rank holds a copy of keeps its row (the rows
 // there reference it), the others are taken out, and one correction lands where the full
