@@ -28,6 +28,11 @@ const bool declared = [] {
                      .choices({"upwind2", "upwind4"}))
             .add(KeySpec::integer("max_outer", 10, "non-linear iterations per step at most")
                      .range(1, 1000))
+            .add(KeySpec::integer("pressure_correctors", 1,
+                                  "pressure corrections per outer iteration; above 1 PISO-type "
+                                  "(Issa 1986): each later one first moves the velocity by the "
+                                  "momentum rows' neighbour terms of the last")
+                     .range(1, 10))
             .add(KeySpec::real("outer_tolerance", 1e-3, "-",
                                "momentum residual drop that ends the outer iterations (relative "
                                "to the residual of the last step's fields)")
@@ -353,6 +358,7 @@ FlowCaseSpec read_flow_config(Case& config) {
                              : ConvectionScheme::SecondOrderUpwind;
   spec.settings.max_outer = f.integer32("max_outer");
   spec.settings.outer_tolerance = f.real("outer_tolerance");
+  spec.settings.pressure_correctors = f.integer32("pressure_correctors");
   spec.settings.extrapolate = f.boolean("extrapolate");
   spec.settings.velocity_limit = f.real("velocity_limit");
   spec.settings.rhie_chow_dt = f.real("rhie_chow_dt");
@@ -374,6 +380,12 @@ FlowCaseSpec read_flow_config(Case& config) {
     }
     spec.settings.overset.lagged = o.boolean("lagged");
     spec.write_connectivity = o.boolean("write_connectivity");
+    if (spec.settings.overset.conservative && spec.settings.pressure_correctors > 1) {
+      config.section("flow").fail(
+          "pressure_correctors",
+          "takes 1 with [flow.overset] conservative = true (the closed faces are relaxed once an "
+          "outer iteration)");
+    }
   }
 
   Section g = config.section("flow.grid");

@@ -170,6 +170,13 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
       motion_points_.clear();
     }
   }
+  if (settings_.pressure_correctors < 1 ||
+      (settings_.pressure_correctors > 1 && settings_.overset.conservative)) {
+    throw Error(fmt::format(
+        "flow: {} pressure correctors: at least 1, and only 1 with the conservative overset "
+        "coupling (its closed faces are relaxed once an outer iteration)",
+        settings_.pressure_correctors));
+  }
   projection_ =
       std::make_unique<Projection>(geo_, bcs_, settings_.pressure, settings_.overset.conservative);
   stages_.add("convecting velocity", [this] { update_contravariant(); });
@@ -367,9 +374,20 @@ void FlowSolver::solve_pressure() {
   // solver's rtol; the ones before it, which the next correction supersedes, may stop earlier.
   const bool last = (report_.outer > 0 && report_.momentum_residual < settings_.outer_tolerance) ||
                     report_.outer + 1 >= settings_.max_outer;
-  const auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt,
-                                      std::move(div), !last);
+  // PISO-type correctors: every correction but the last is superseded by the next one
+  const int correctors = settings_.pressure_correctors;
+  if (correctors > 1) piso_before_ = u_;
+  auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt,
+                                std::move(div), !last || correctors > 1);
   report_.pressure_iterations = r.iterations;
+  for (int k = 1; k < correctors; ++k) {
+    neighbour_predictor(a);
+    inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
+    if (k + 1 < correctors) piso_before_ = u_;
+    r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt, {},
+                             !last || k + 1 < correctors);
+    report_.pressure_iterations += r.iterations;
+  }
 }
 
 void FlowSolver::check_fields(const char* where) const {

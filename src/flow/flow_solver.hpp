@@ -118,6 +118,11 @@ struct FlowSettings {
   ConvectionScheme scheme = ConvectionScheme::SecondOrderUpwind;
   int max_outer = 10;
   double outer_tolerance = 1e-3;
+  /// Pressure corrections per outer iteration. Above 1, PISO-type (Issa 1986): each later one
+  /// first moves the velocity by one Jacobi step on the momentum rows from the corrected
+  /// velocity and pressure (what the rows' convection and diffusion, the neighbours, say of the
+  /// last correction's move), then corrects again. Not with the conservative overset coupling.
+  int pressure_correctors = 1;
   /// A speed above this (or a NaN/Inf anywhere) means the run has diverged: it stops with the
   /// step, block, point and value.
   double velocity_limit = 1e4;
@@ -340,6 +345,12 @@ class FlowSolver {
   void check_fields(const char* where) const;
   void solve_momentum();
   void solve_pressure();
+  /// PISO's explicit step between two pressure corrections (flow_solver_piso.cpp): the interior
+  /// velocity moved by -D^-1 (A du - du / a), du = u - piso_before_ the last correction's move,
+  /// A the momentum rows of this outer iteration, D their diagonal, a the correction's
+  /// coefficient.
+  void neighbour_predictor(double a);
+  std::array<std::vector<double>, 3> piso_before_;
   /// stress_source_ = total_source_ + sum_k d(nu)/dx_k du_k/dx_c at the interior points.
   void add_transposed_stress();
   std::string block_name_;

@@ -33,6 +33,12 @@ set_tests_properties(cli.check_relaxation_without_conservative PROPERTIES LABELS
   PASS_REGULAR_EXPRESSION
   "relaxation_without_conservative.toml:32: key 'flow.overset.fringe_relaxation'.*no effect without it")
 
+add_test(NAME cli.check_correctors_with_conservative
+  COMMAND carena check ${_cases}/correctors_with_conservative.toml)
+set_tests_properties(cli.check_correctors_with_conservative PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION
+  "correctors_with_conservative.toml:10: key 'flow.pressure_correctors'.*conservative = true")
+
 add_test(NAME docs.case_reference_is_current
   COMMAND ${CMAKE_COMMAND} -DCARENA=$<TARGET_FILE:carena>
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case-reference.md

@@ -503,6 +503,96 @@ TEST(FlowMms, TimeOrder) {
   }
 }
 
+// PISO-type correctors (flow.pressure_correctors) on the skewed cube (9^3, to t = 0.8, a =
+// dt / 1.5 as the cases have it). Measured 2026-12-25:
+// - one outer iteration a step, the non-iterative use: the splitting error (the velocity's
+//   largest difference from the run iterated to convergence at the same dt) at dt 0.05 and
+//   0.025 is 8.4e-3 and 2.2e-3 with one corrector, 4.7e-3 and 1.2e-3 with two (0.56 and 0.53 of
+//   one), falling at second order (2.02). Most of that comes from correcting twice: without the
+//   Jacobi step between the corrections it is 4.8e-3 and 1.25e-3.
+// - the Jacobi step itself (what makes the corrector PISO's): the momentum residual after one
+//   outer iteration (relative to the step's first, mean over the steps after the second) at dt
+//   0.1 and 0.05 is 0.906 and 0.928 of one corrector's with two; without the step 0.979 and
+//   0.997. The residual is mostly the convecting velocity's change (Picard), which no pressure
+//   corrector touches.
+// Required: two correctors' splitting error below 0.7 of one's at both steps and falling at order
+// 1.8 or more; the residual after one outer iteration below 0.95 of one corrector's at both steps
+// (which a second plain correction does not reach); iterated to convergence, the one-corrector
+// solution to 1e-5 (the same fixed point: the Jacobi step vanishes with the momentum residual;
+// outer tolerance 1e-6).
+TEST(FlowMms, PisoCorrectorsLowerTheSplittingErrorOfOneOuterIteration) {
+  const Manufactured m;
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  const auto settings = [&](double dt, int outer, int correctors) {
+    FlowSettings s = mms_settings(m.nu, dt);
+    if (outer > 0) s.max_outer = outer;
+    s.pressure_correctors = correctors;
+    return s;
+  };
+  const auto solve = [&](double dt, int outer, int correctors) {
+    return march(m, skewed_grid(9, false), {bc}, settings(dt, outer, correctors), 0.8);
+  };
+  // the mean momentum residual after one outer iteration, over the steps after the second
+  const auto residual_after_one = [&](double dt, int correctors) {
+    FlowSettings s = settings(dt, 2, correctors);
+    s.outer_tolerance = 1e-14;
+    FlowSolver solver(skewed_grid(9, false), {bc}, s);
+    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    double sum = 0.0;
+    int steps = 0;
+    while (solver.time() < 0.8 * (1.0 - 1e-12)) {
+      const auto r = solver.step(0.8 - solver.time());
+      if (r.step <= 2) continue;
+      sum += r.momentum_residual;
+      ++steps;
+    }
+    return sum / steps;
+  };
+  for (const double dt : {0.1, 0.05}) {
+    const double one = residual_after_one(dt, 1), two = residual_after_one(dt, 2);
+    std::printf(
+        "dt %.3f: momentum residual after one outer iteration %.3e, two correctors %.3e "
+        "(%.3f of one)\n",
+        dt, one, two, two / one);
+    EXPECT_LT(two, 0.95 * one) << dt;
+  }
+  const auto largest_difference = [](const FlowSolver& a, const FlowSolver& b) {
+    double d = 0.0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (std::size_t q = 0; q < a.layout().size(); ++q)
+        d = std::max(d, std::abs(a.velocity()[c][q] - b.velocity()[c][q]));
+    }
+    return d;
+  };
+  std::array<std::array<double, 2>, 2> split{};  // [dt][correctors - 1]
+  const std::array<double, 2> dts{0.05, 0.025};
+  for (std::size_t g = 0; g < dts.size(); ++g) {
+    const auto iterated = solve(dts[g], 0, 1);
+    for (int k = 1; k <= 2; ++k) {
+      split[g][static_cast<std::size_t>(k - 1)] =
+          largest_difference(*solve(dts[g], 1, k), *iterated);
+      std::printf("dt %.3f, one outer iteration, %d corrector(s): splitting error %.3e\n", dts[g],
+                  k, split[g][static_cast<std::size_t>(k - 1)]);
+    }
+    EXPECT_LT(split[g][1], 0.7 * split[g][0]) << dts[g];
+    if (g == 0) {
+      const double d = largest_difference(*solve(dts[g], 0, 2), *iterated);
+      std::printf("iterated, two correctors against one: %.3e\n", d);
+      EXPECT_LT(d, 1e-5);
+    }
+  }
+  const double order = std::log2(split[0][1] / split[1][1]);
+  std::printf("two correctors: splitting error order %.2f\n", order);
+  EXPECT_GE(order, 1.8);
+}
+
 // Variable steps: dt from a target Courant number, so each run takes steps that change with the
 // unsteady velocity (and a last, shorter one to land on t_end). Halving the target halves every
 // step; the variable-step BDF2 coefficients keep the observed order at 2.
