@@ -83,22 +83,28 @@ TEST(MpiFlow, CavityOnFourBlocksOverTheRanksMatchesOneProcess) {
   grid::Grid one;
   one.blocks.push_back(box);
   const grid::Grid four = grid::split_block(box, {2, 2, 1});
-  FlowSolver serial(one, test::cavity_conditions(), test::tight_settings(0.01, 0.05));
-  FlowSolver par(four, test::cavity_conditions(), test::tight_settings(0.01, 0.05),
-                 over_world(four));
-  EXPECT_LT(par.layout().unknowns(), serial.layout().unknowns());
-  serial.set_initial({}, {}, 0.0);
-  par.set_initial({}, {}, 0.0);
-  for (int k = 0; k < 5; ++k) {
-    const auto rs = serial.step();
-    const auto rp = par.step();
-    EXPECT_EQ(rs.outer, rp.outer);
-    EXPECT_NEAR(rs.momentum_residual, rp.momentum_residual, 1e-8);
+  // one pressure correction an outer iteration, and two (PISO-type: the Jacobi step between
+  // them reads the momentum rows across the ranks)
+  for (const int correctors : {1, 2}) {
+    FlowSettings s = test::tight_settings(0.01, 0.05);
+    s.pressure_correctors = correctors;
+    FlowSolver serial(one, test::cavity_conditions(), s);
+    FlowSolver par(four, test::cavity_conditions(), s, over_world(four));
+    EXPECT_LT(par.layout().unknowns(), serial.layout().unknowns());
+    serial.set_initial({}, {}, 0.0);
+    par.set_initial({}, {}, 0.0);
+    for (int k = 0; k < 5; ++k) {
+      const auto rs = serial.step();
+      const auto rp = par.step();
+      EXPECT_EQ(rs.outer, rp.outer);
+      EXPECT_NEAR(rs.momentum_residual, rp.momentum_residual, 1e-8);
+    }
+    const auto d = difference(serial, par);
+    std::printf("cavity, 4 blocks over the ranks, %d corrector(s): du %.3e dp %.3e\n", correctors,
+                d[0], d[1]);
+    EXPECT_LT(d[0], 1e-9);
+    EXPECT_LT(d[1], 1e-9);
   }
-  const auto d = difference(serial, par);
-  std::printf("cavity, 4 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
-  EXPECT_LT(d[0], 1e-9);
-  EXPECT_LT(d[1], 1e-9);
 }
 
 // The wall distance over the ranks: each rank has only its blocks' walls, and the union of all
