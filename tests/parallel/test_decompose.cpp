@@ -149,6 +149,53 @@ TEST(SplitGrid, BlocksJoinedByInterfacesAreCutWithThem) {
   EXPECT_EQ(grid::match_interfaces(cut).size(), 4u);
 }
 
+// An interface over part of a face: block "a" (13 x 9 x 3) joins block "b" (7 x 5 x 3) on the
+// lower 5 points of its IMax face, whose upper 4 points are a wall; b's IMin face is the
+// interface. Cuts that cross the patch's end on a's side, or b's side alone, keep every face
+// point's kinds and match.
+TEST(SplitGrid, AnInterfaceOverPartOfAFaceIsCutWithBothBlocks) {
+  grid::Grid g;
+  g.blocks.push_back(box("a", {13, 9, 3}, 0.0));
+  g.blocks.push_back(box("b", {7, 5, 3}, 12.0));
+  auto& pa = g.blocks[0].patches();
+  pa.erase(std::remove_if(pa.begin(), pa.end(),
+                          [](const grid::Patch& p) { return p.face == Face::IMax; }),
+           pa.end());
+  grid::Patch joint;
+  joint.face = Face::IMax;
+  joint.kind = BoundaryKind::Interface;
+  joint.name = "joint";
+  joint.end = {5, -1};  // j < 5, every k
+  joint.neighbour_block = 1;
+  joint.neighbour_face = Face::IMin;
+  g.blocks[0].add_patch(joint);
+  grid::Patch wall = joint;
+  wall.kind = BoundaryKind::Wall;
+  wall.name = "wall";
+  wall.begin = {5, 0};
+  wall.end = {-1, -1};
+  wall.neighbour_block = -1;
+  g.blocks[0].add_patch(wall);
+  auto& pb = g.blocks[1].patches();
+  pb.erase(std::remove_if(pb.begin(), pb.end(),
+                          [](const grid::Patch& p) { return p.face == Face::IMin; }),
+           pb.end());
+  joint.face = Face::IMin;
+  joint.end = {-1, -1};
+  joint.neighbour_block = 0;
+  joint.neighbour_face = Face::IMax;
+  g.blocks[1].add_patch(joint);
+  ASSERT_EQ(grid::match_interfaces(g).size(), 2u);
+  for (const auto& parts : std::vector<std::vector<std::array<int, 3>>>{{{1, 2, 1}, {1, 1, 1}},
+                                                                        {{1, 3, 1}, {1, 2, 1}},
+                                                                        {{2, 4, 1}, {3, 1, 1}},
+                                                                        {{1, 1, 1}, {1, 2, 1}}}) {
+    std::vector<grid::BlockOrigin> origin;
+    const grid::Grid cut = grid::split_grid(g, parts, &origin);
+    expect_faces_kept(g, cut, origin);
+  }
+}
+
 TEST(BalancingCuts, CutTheLargeBlockUntilTheRanksBalance) {
   grid::Grid g;
   g.blocks.push_back(box("background", {101, 41, 2}, 0.0));
