@@ -80,10 +80,10 @@ class FlowJob : public Job {
         config.section("flow.grid").fail("split", e.what());
       }
     }
-    // Under mpirun: the blocks over the ranks (a lone block cut into one part per rank along
-    // its longest direction that is not periodic, unless flow.grid.split cuts it already;
-    // several blocks cut where the ranks need it to balance, overset grids with the assembly
-    // on the uncut grid).
+    // Under mpirun: the blocks over the ranks. A lone block is cut into one part per rank along
+    // its longest direction that is not periodic; several blocks (flow.grid.split's pieces
+    // among them) are cut further where they do not balance within 1.1 over the ranks (logged),
+    // overset grids with the assembly on the uncut grid.
     const ProcessGroup& group = process_group();
     Distribution dist;
     read_overset_case(config, grid_, spec_);

@@ -353,6 +353,12 @@ void FlowSolver::solve_pressure() {
   // pressure correction acts as an under- or over-relaxed one, which the outer iterations
   // absorb (docs/numerics.md).
   const double a = rc_dt_ / 1.5;
+  // PISO-type correctors: the velocity the momentum solve left, and the corrections' moves
+  const int correctors = settings_.pressure_correctors;
+  if (correctors > 1) {
+    piso_start_ = u_;
+    for (std::size_t c = 0; c < 3; ++c) piso_moved_[c].assign(u_[c].size(), 0.0);
+  }
   inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
   // The conservative coupling's closed faces: relaxed over the step's outer iterations.
   FringeRelaxation* relax = nullptr;
@@ -374,19 +380,25 @@ void FlowSolver::solve_pressure() {
   // solver's rtol; the ones before it, which the next correction supersedes, may stop earlier.
   const bool last = (report_.outer > 0 && report_.momentum_residual < settings_.outer_tolerance) ||
                     report_.outer + 1 >= settings_.max_outer;
-  // PISO-type correctors: every correction but the last is superseded by the next one
-  const int correctors = settings_.pressure_correctors;
-  if (correctors > 1) piso_before_ = u_;
-  auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt,
-                                std::move(div), !last || correctors > 1);
-  report_.pressure_iterations = r.iterations;
+  // Every correction but a step's very last is superseded by a later one.
+  const auto correct = [&](std::vector<double> d, bool intermediate) {
+    if (correctors > 1) piso_before_ = u_;
+    const auto r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt,
+                                        std::move(d), intermediate);
+    if (correctors > 1) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        for (std::size_t q = 0; q < u_[c].size(); ++q)
+          piso_moved_[c][q] += u_[c][q] - piso_before_[c][q];
+      }
+    }
+    report_.pressure_iterations += r.iterations;
+  };
+  report_.pressure_iterations = 0;
+  correct(std::move(div), !last || correctors > 1);
   for (int k = 1; k < correctors; ++k) {
     neighbour_predictor(a);
     inputs_.outflow_shift += projection_->balance_outflow(u_, p_, a);
-    if (k + 1 < correctors) piso_before_ = u_;
-    r = projection_->project(u_, p_, a, inputs_.time, inputs_.bdf[0] / inputs_.dt, {},
-                             !last || k + 1 < correctors);
-    report_.pressure_iterations += r.iterations;
+    correct({}, !last || k + 1 < correctors);
   }
 }
 

@@ -119,9 +119,10 @@ struct FlowSettings {
   int max_outer = 10;
   double outer_tolerance = 1e-3;
   /// Pressure corrections per outer iteration. Above 1, PISO-type (Issa 1986): each later one
-  /// first moves the velocity by one Jacobi step on the momentum rows from the corrected
-  /// velocity and pressure (what the rows' convection and diffusion, the neighbours, say of the
-  /// last correction's move), then corrects again. Not with the conservative overset coupling.
+  /// first moves the interior velocity by one Jacobi step on the momentum rows from the
+  /// corrected velocity and pressure (the residual the corrections left: the rows' convection
+  /// and diffusion, the neighbours, of their moves), then corrects again. Not with the
+  /// conservative overset coupling.
   int pressure_correctors = 1;
   /// A speed above this (or a NaN/Inf anywhere) means the run has diverged: it stops with the
   /// step, block, point and value.
@@ -346,11 +347,13 @@ class FlowSolver {
   void solve_momentum();
   void solve_pressure();
   /// PISO's explicit step between two pressure corrections (flow_solver_piso.cpp): the interior
-  /// velocity moved by -D^-1 (A du - du / a), du = u - piso_before_ the last correction's move,
-  /// A the momentum rows of this outer iteration, D their diagonal, a the correction's
-  /// coefficient.
+  /// velocity moved by -D^-1 R, R = A (u - piso_start_) - piso_moved_ / a the momentum residual
+  /// the corrections left, A the momentum rows of this outer iteration, D their diagonal, a the
+  /// correction's coefficient.
   void neighbour_predictor(double a);
-  std::array<std::vector<double>, 3> piso_before_;
+  /// The velocity the outer iteration's momentum solve left, the sum of its corrections' moves,
+  /// and the velocity before the latest correction.
+  std::array<std::vector<double>, 3> piso_start_, piso_moved_, piso_before_;
   /// stress_source_ = total_source_ + sum_k d(nu)/dx_k du_k/dx_c at the interior points.
   void add_transposed_stress();
   std::string block_name_;

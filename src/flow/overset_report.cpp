@@ -54,7 +54,9 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 
 void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist,
                    bool overset) {
-  const auto parts = parallel::balancing_cuts(grid, ranks);
+  // Overset grids keep their blocks with interfaces (a C-grid's wake cut, a multi-block body)
+  // whole: no test holds the overset rows on such pieces yet.
+  const auto parts = parallel::balancing_cuts(grid, ranks, 1.1, !overset);
   std::string cuts;
   for (std::size_t b = 0; b < parts.size(); ++b) {
     if (parts[b] == std::array<int, 3>{1, 1, 1}) continue;

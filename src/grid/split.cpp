@@ -241,7 +241,9 @@ Grid split_grid(const Grid& grid, const std::vector<std::array<int, 3>>& parts,
           }
           if (empty) continue;
           if (op.kind != BoundaryKind::Interface) {
-            // a periodic patch wraps onto its own piece (its direction is never cut)
+            // a periodic patch of a cut block wraps onto its own piece (its direction is never
+            // cut); a whole block's partner index is renumbered (the solver reads only the face
+            // kinds of periodic patches)
             if (op.neighbour_block >= 0 && uz(op.neighbour_block) < nb) {
               p.neighbour_block = bc.whole() ? cuts[uz(op.neighbour_block)].first : bc.piece(part);
             }

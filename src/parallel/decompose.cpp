@@ -86,11 +86,18 @@ int cut_direction(const grid::Block& b) {
   return longest;
 }
 
-std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks, double target) {
+std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks, double target,
+                                               bool cut_joined) {
   const std::size_t nb = grid.blocks.size();
   std::vector<std::array<int, 3>> parts(nb, {1, 1, 1});
   std::vector<int> count(nb, 1), direction(nb, -1);
-  for (std::size_t b = 0; b < nb; ++b) direction[b] = cut_direction(grid.blocks[b]);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const grid::Block& block = grid.blocks[b];
+    const bool joined =
+        std::any_of(block.patches().begin(), block.patches().end(),
+                    [](const grid::Patch& p) { return p.kind == grid::BoundaryKind::Interface; });
+    if (cut_joined || !joined) direction[b] = cut_direction(block);
+  }
   const auto pieces = [&] {
     std::vector<double> out;
     for (std::size_t b = 0; b < nb; ++b) {

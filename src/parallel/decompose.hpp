@@ -31,10 +31,11 @@ int cut_direction(const grid::Block& block);
 /// Part counts per block (grid::split_grid) with which decompose() spreads the grid over
 /// `ranks` within `target` (the busiest rank's points over the mean): the block with the
 /// largest pieces gets one more part along its longest direction that is not periodic, until
-/// the balance is met or that block cannot be cut further (at least 3 points a part; blocks
-/// joined by interfaces are cut like any other, grid::split_grid cutting their interfaces with
-/// them). All {1, 1, 1} when the blocks balance as they are.
+/// the balance is met or that block cannot be cut further (at least 3 points a part). Blocks
+/// with interfaces (to others or to themselves) are cut like any other with `cut_joined`,
+/// grid::split_grid cutting their interfaces with them, and stay whole without it. All
+/// {1, 1, 1} when the blocks balance as they are.
 std::vector<std::array<int, 3>> balancing_cuts(const grid::Grid& grid, int ranks,
-                                               double target = 1.1);
+                                               double target = 1.1, bool cut_joined = true);
 
 }  // namespace carena::parallel

@@ -509,17 +509,19 @@ TEST(FlowMms, TimeOrder) {
 //   largest difference from the run iterated to convergence at the same dt) at dt 0.05 and
 //   0.025 is 8.4e-3 and 2.2e-3 with one corrector, 4.7e-3 and 1.2e-3 with two (0.56 and 0.53 of
 //   one), falling at second order (2.02). Most of that comes from correcting twice: without the
-//   Jacobi step between the corrections it is 4.8e-3 and 1.25e-3.
+//   Jacobi step between the corrections it is 4.8e-3 and 1.25e-3 (measured with the step
+//   switched off in a local build; it is not a setting).
 // - the Jacobi step itself (what makes the corrector PISO's): the momentum residual after one
 //   outer iteration (relative to the step's first, mean over the steps after the second) at dt
-//   0.1 and 0.05 is 0.906 and 0.928 of one corrector's with two; without the step 0.979 and
-//   0.997. The residual is mostly the convecting velocity's change (Picard), which no pressure
-//   corrector touches.
-// Required: two correctors' splitting error below 0.7 of one's at both steps and falling at order
-// 1.8 or more; the residual after one outer iteration below 0.95 of one corrector's at both steps
-// (which a second plain correction does not reach); iterated to convergence, the one-corrector
-// solution to 1e-5 (the same fixed point: the Jacobi step vanishes with the momentum residual;
-// outer tolerance 1e-6).
+//   0.1 and 0.05 is 0.906 and 0.928 of one corrector's with two, and 0.959 and 0.971 of two's
+//   with three; without the step (as above) 0.979 and 0.997 with two. The residual is mostly
+//   the convecting velocity's change (Picard), which no pressure corrector touches.
+// Required: two correctors' splitting error below 0.7 of one's at both steps and falling at
+// order 1.8 or more (two plain corrections reach that as well); the residual after one outer
+// iteration with two correctors below 0.95 of one's at both steps (two plain corrections do
+// not) and lower again with three; iterated to convergence, the one-corrector solution to 1e-5
+// (the same fixed point: the Jacobi step vanishes with the momentum residual; outer tolerance
+// 1e-6).
 TEST(FlowMms, PisoCorrectorsLowerTheSplittingErrorOfOneOuterIteration) {
   const Manufactured m;
   BoundaryCondition bc;
@@ -557,11 +559,13 @@ TEST(FlowMms, PisoCorrectorsLowerTheSplittingErrorOfOneOuterIteration) {
   };
   for (const double dt : {0.1, 0.05}) {
     const double one = residual_after_one(dt, 1), two = residual_after_one(dt, 2);
+    const double three = residual_after_one(dt, 3);
     std::printf(
         "dt %.3f: momentum residual after one outer iteration %.3e, two correctors %.3e "
-        "(%.3f of one)\n",
-        dt, one, two, two / one);
+        "(%.3f of one), three %.3e (%.3f of two)\n",
+        dt, one, two, two / one, three, three / two);
     EXPECT_LT(two, 0.95 * one) << dt;
+    EXPECT_LT(three, two) << dt;
   }
   const auto largest_difference = [](const FlowSolver& a, const FlowSolver& b) {
     double d = 0.0;

@@ -227,6 +227,10 @@ TEST(BalancingCuts, CutTheLargeBlockUntilTheRanksBalance) {
   const grid::Grid cut = grid::split_grid(joined, parts, &origin);
   EXPECT_LE(decompose(cut, 4).imbalance(), 1.1);
   expect_faces_kept(joined, cut, origin);
+  // without cut_joined (overset grids) they stay whole, even if the balance suffers
+  const auto kept = balancing_cuts(joined, 4, 1.1, false);
+  EXPECT_EQ(kept[0], (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(kept[1], (std::array<int, 3>{1, 1, 1}));
 }
 
 }  // namespace
