@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "flow/boundary.hpp"
+#include "flow/flow_solver.hpp"
 #include "flow/geometry.hpp"
 #include "grid/block.hpp"
 
@@ -46,5 +48,26 @@ grid::Block skewed_cube(int n);
 /// point (what flow::ScalarStep takes).
 std::array<std::vector<double>, 3> contravariant(const Geometry& geometry, const Manufactured& m,
                                                  double t);
+
+/// The manufactured velocity and pressure imposed on the "mms" patches (an inflow with an
+/// imposed pressure).
+template <class Solution>
+BoundaryCondition imposed_condition(const Solution& m) {
+  BoundaryCondition bc;
+  bc.patch = "mms";
+  bc.kind = grid::BoundaryKind::Inflow;
+  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
+  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
+  bc.pressure_condition = PressureCondition::Dirichlet;
+  return bc;
+}
+
+/// `solver` started from m's fields at t = 0, with m's source term.
+template <class Solution>
+void start_from(FlowSolver& solver, const Solution& m) {
+  solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
+                     [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
+  solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+}
 
 }  // namespace carena::flow::test

@@ -67,9 +67,7 @@ std::unique_ptr<FlowSolver> march(const Manufactured& m, const grid::Grid& grid,
                                   std::vector<BoundaryCondition> bcs, const FlowSettings& s,
                                   double t_end) {
   auto solver = std::make_unique<FlowSolver>(grid, std::move(bcs), s);
-  solver->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                      [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-  solver->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+  test::start_from(*solver, m);
   const bool trace = std::getenv("CARENA_MMS_TRACE") != nullptr;
   while (solver->time() < t_end * (1.0 - 1e-12)) {
     const auto r = solver->step(t_end - solver->time());
@@ -524,12 +522,7 @@ TEST(FlowMms, TimeOrder) {
 // 1e-6).
 TEST(FlowMms, PisoCorrectorsLowerTheSplittingErrorOfOneOuterIteration) {
   const Manufactured m;
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  const BoundaryCondition bc = test::imposed_condition(m);
   const auto settings = [&](double dt, int outer, int correctors) {
     FlowSettings s = mms_settings(m.nu, dt);
     if (outer > 0) s.max_outer = outer;
@@ -544,9 +537,7 @@ TEST(FlowMms, PisoCorrectorsLowerTheSplittingErrorOfOneOuterIteration) {
     FlowSettings s = settings(dt, 2, correctors);
     s.outer_tolerance = 1e-14;
     FlowSolver solver(skewed_grid(9, false), {bc}, s);
-    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    test::start_from(solver, m);
     double sum = 0.0;
     int steps = 0;
     while (solver.time() < 0.8 * (1.0 - 1e-12)) {
@@ -694,9 +685,7 @@ TEST(FlowMms, WallBoundedWithMovingLidSpaceOrder) {
     box.points = {n, n, 2};
     box.upper = {1.0, 1.0, 0.01};
     FlowSolver solver(make_box(box), bcs, s);
-    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    test::start_from(solver, m);
     while (solver.time() < t_end * (1.0 - 1e-12)) solver.step(t_end - solver.time());
     e.push_back(errors(m, solver, 2, true));  // 2D; the pressure level is free (Neumann walls)
     std::printf("n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n", n, e.back().u_l2,
@@ -782,9 +771,7 @@ std::vector<Errors> abc_errors(const std::vector<int>& sizes, XFaces x_faces) {
     }
     const FlowSettings s = mms_settings(m.nu, 0.05 * 8.0 / (n - 1));  // dt proportional to h
     FlowSolver solver(grid::single_block_grid(block), bcs, s);
-    solver.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                       [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    solver.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    test::start_from(solver, m);
     while (solver.time() < 0.2 * (1.0 - 1e-12)) solver.step(0.2 - solver.time());
     e.push_back(errors(m, solver, 3, !imposed_p));  // pressure level free unless imposed
     std::printf("ABC flow, x faces %s, n = %d: u L2 %.3e Linf %.3e  p L2 %.3e Linf %.3e\n",

@@ -49,17 +49,10 @@ std::array<double, 2> difference(const FlowSolver& a, const FlowSolver& b) {
 // the one-block grid, split in two along i, and with the second block turned in index space.
 TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
   const test::Manufactured m;
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  const BoundaryCondition bc = test::imposed_condition(m);
   const auto run = [&](const grid::Grid& g) {
     auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
-    s->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                   [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    s->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    test::start_from(*s, m);
     for (int k = 0; k < 3; ++k) s->step();
     return s;
   };
@@ -88,17 +81,10 @@ TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
 // Every cut gives the one-block answer.
 TEST(MultiBlock, JoinedBlocksCutAgainMatchOneBlock) {
   const test::Manufactured m;
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  const BoundaryCondition bc = test::imposed_condition(m);
   const auto run = [&](const grid::Grid& g) {
     auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
-    s->set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                   [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    s->set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
+    test::start_from(*s, m);
     for (int k = 0; k < 3; ++k) s->step();
     return s;
   };

@@ -143,21 +143,12 @@ TEST(MpiFlow, WallDistanceOverTheRanksMatchesOneProcess) {
 TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const test::Manufactured m;
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  const BoundaryCondition bc = test::imposed_condition(m);
   const grid::Block cube = test::skewed_cube(11);
   grid::Grid one;
   one.blocks.push_back(cube);
   const grid::Grid two = test::turn_block(grid::split_block(cube, {2, 1, 1}), 1);
-  const auto start = [&](FlowSolver& s) {
-    s.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                  [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    s.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
-  };
+  const auto start = [&](FlowSolver& s) { test::start_from(s, m); };
   FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
   FlowSolver par(two, {bc}, test::tight_settings(m.nu, 0.02), over_world(two));
   start(serial);
@@ -179,12 +170,7 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
 TEST(MpiFlow, JoinedBlocksCutForTheRanksMatchOneProcess) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const test::Manufactured m;
-  BoundaryCondition bc;
-  bc.patch = "mms";
-  bc.kind = grid::BoundaryKind::Inflow;
-  bc.velocity = [m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); };
-  bc.pressure = [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); };
-  bc.pressure_condition = PressureCondition::Dirichlet;
+  const BoundaryCondition bc = test::imposed_condition(m);
   const grid::Block cube = test::skewed_cube(13);
   grid::Grid one;
   one.blocks.push_back(cube);
@@ -194,11 +180,7 @@ TEST(MpiFlow, JoinedBlocksCutForTheRanksMatchOneProcess) {
   const grid::Grid cut = grid::split_grid(three, parts);
   ASSERT_GT(cut.blocks.size(), three.blocks.size());
   EXPECT_LE(parallel::decompose(cut, world_size()).imbalance(), 1.1);
-  const auto start = [&](FlowSolver& s) {
-    s.set_initial([m](const Eigen::Vector3d& x, double t) { return m.velocity(x, t); },
-                  [m](const Eigen::Vector3d& x, double t) { return m.pressure(x, t); }, 0.0);
-    s.set_source_function([m](const Eigen::Vector3d& x, double t) { return m.source(x, t); });
-  };
+  const auto start = [&](FlowSolver& s) { test::start_from(s, m); };
   FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
   FlowSolver par(cut, {bc}, test::tight_settings(m.nu, 0.02), over_world(cut));
   start(serial);
