@@ -45,17 +45,21 @@ std::array<double, 2> difference(const FlowSolver& a, const FlowSolver& b) {
   return d;
 }
 
+/// Three steps of m on grid g (imposed velocity and pressure on every face, tight tolerances).
+std::unique_ptr<FlowSolver> three_manufactured_steps(const grid::Grid& g,
+                                                     const test::Manufactured& m) {
+  auto s = std::make_unique<FlowSolver>(g, std::vector{test::imposed_condition(m)},
+                                        test::tight_settings(m.nu, 0.02));
+  test::start_from(*s, m);
+  for (int k = 0; k < 3; ++k) s->step();
+  return s;
+}
+
 // Unsteady manufactured flow on the skewed, stretched cube (Dirichlet velocity and pressure):
 // the one-block grid, split in two along i, and with the second block turned in index space.
 TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
   const test::Manufactured m;
-  const BoundaryCondition bc = test::imposed_condition(m);
-  const auto run = [&](const grid::Grid& g) {
-    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
-    test::start_from(*s, m);
-    for (int k = 0; k < 3; ++k) s->step();
-    return s;
-  };
+  const auto run = [&m](const grid::Grid& g) { return three_manufactured_steps(g, m); };
   const grid::Block cube = test::skewed_cube(11);
   grid::Grid one;
   one.blocks.push_back(cube);
@@ -81,13 +85,7 @@ TEST(MultiBlock, TwoBlocksOfASkewedGridMatchOneBlock) {
 // Every cut gives the one-block answer.
 TEST(MultiBlock, JoinedBlocksCutAgainMatchOneBlock) {
   const test::Manufactured m;
-  const BoundaryCondition bc = test::imposed_condition(m);
-  const auto run = [&](const grid::Grid& g) {
-    auto s = std::make_unique<FlowSolver>(g, std::vector{bc}, test::tight_settings(m.nu, 0.02));
-    test::start_from(*s, m);
-    for (int k = 0; k < 3; ++k) s->step();
-    return s;
-  };
+  const auto run = [&m](const grid::Grid& g) { return three_manufactured_steps(g, m); };
   const grid::Block cube = test::skewed_cube(11);
   grid::Grid one;
   one.blocks.push_back(cube);

@@ -138,26 +138,32 @@ TEST(MpiFlow, WallDistanceOverTheRanksMatchesOneProcess) {
   EXPECT_LT(global, 1e-14);
 }
 
+/// Three steps of m (imposed velocity and pressure on every face, tight tolerances) on `one` in
+/// this process and on `par` over the ranks: their largest differences (difference()).
+std::array<double, 2> manufactured_difference(const test::Manufactured& m, const grid::Grid& one,
+                                              const grid::Grid& par) {
+  const BoundaryCondition bc = test::imposed_condition(m);
+  FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
+  FlowSolver over(par, {bc}, test::tight_settings(m.nu, 0.02), over_world(par));
+  test::start_from(serial, m);
+  test::start_from(over, m);
+  for (int k = 0; k < 3; ++k) {
+    serial.step();
+    over.step();
+  }
+  return difference(serial, over);
+}
+
 // The manufactured solution on the skewed cube in two blocks, the second turned in index space,
 // one block per rank: an interface of two orientations between ranks.
 TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const test::Manufactured m;
-  const BoundaryCondition bc = test::imposed_condition(m);
   const grid::Block cube = test::skewed_cube(11);
   grid::Grid one;
   one.blocks.push_back(cube);
   const grid::Grid two = test::turn_block(grid::split_block(cube, {2, 1, 1}), 1);
-  const auto start = [&](FlowSolver& s) { test::start_from(s, m); };
-  FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
-  FlowSolver par(two, {bc}, test::tight_settings(m.nu, 0.02), over_world(two));
-  start(serial);
-  start(par);
-  for (int k = 0; k < 3; ++k) {
-    serial.step();
-    par.step();
-  }
-  const auto d = difference(serial, par);
+  const auto d = manufactured_difference(m, one, two);
   std::printf("skewed cube, 2 blocks over the ranks: du %.3e dp %.3e\n", d[0], d[1]);
   EXPECT_LT(d[0], 1e-10);
   EXPECT_LT(d[1], 1e-10);
@@ -170,7 +176,6 @@ TEST(MpiFlow, SkewedTwoBlockGridOverTheRanksMatchesOneProcess) {
 TEST(MpiFlow, JoinedBlocksCutForTheRanksMatchOneProcess) {
   if (world_size() < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const test::Manufactured m;
-  const BoundaryCondition bc = test::imposed_condition(m);
   const grid::Block cube = test::skewed_cube(13);
   grid::Grid one;
   one.blocks.push_back(cube);
@@ -180,16 +185,7 @@ TEST(MpiFlow, JoinedBlocksCutForTheRanksMatchOneProcess) {
   const grid::Grid cut = grid::split_grid(three, parts);
   ASSERT_GT(cut.blocks.size(), three.blocks.size());
   EXPECT_LE(parallel::decompose(cut, world_size()).imbalance(), 1.1);
-  const auto start = [&](FlowSolver& s) { test::start_from(s, m); };
-  FlowSolver serial(one, {bc}, test::tight_settings(m.nu, 0.02));
-  FlowSolver par(cut, {bc}, test::tight_settings(m.nu, 0.02), over_world(cut));
-  start(serial);
-  start(par);
-  for (int k = 0; k < 3; ++k) {
-    serial.step();
-    par.step();
-  }
-  const auto d = difference(serial, par);
+  const auto d = manufactured_difference(m, one, cut);
   std::printf("skewed cube, 3 blocks cut into %zu over the ranks: du %.3e dp %.3e\n",
               cut.blocks.size(), d[0], d[1]);
   EXPECT_LT(d[0], 1e-10);
