@@ -20,7 +20,10 @@ namespace carena::flow {
 void FlowSolver::neighbour_predictor(double a) {
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
-  std::vector<double> du(n), adu;
+  std::vector<double> du(n), adu, diagonal(n, 0.0);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (lay.owned(q) && bcs_.solved(q)) diagonal[q] = rows_.diagonal(q);
+  }
   for (std::size_t c = 0; c < 3; ++c) {
     for (std::size_t q = 0; q < n; ++q) du[q] = u_[c][q] - piso_start_[c][q];
     // over several ranks the overset rows' remote donors follow the stored points
@@ -31,7 +34,7 @@ void FlowSolver::neighbour_predictor(double a) {
     // their donors.
     for (std::size_t q = 0; q < n; ++q) {
       if (lay.owned(q) && bcs_.solved(q))
-        u_[c][q] -= (adu[q] - piso_moved_[c][q] / a) / rows_.diagonal(q);
+        u_[c][q] -= (adu[q] - piso_moved_[c][q] / a) / diagonal[q];
     }
     lay.exchange(u_[c]);
     if (bcs_.overset() != nullptr) {

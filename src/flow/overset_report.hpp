@@ -29,9 +29,9 @@ void report_connectivity(const FlowSolver& solver, RunContext& ctx, bool write_c
 
 /// Under mpirun: a grid's blocks cut so that `ranks` ranks balance (parallel::balancing_cuts;
 /// blocks joined by interfaces are cut with their interfaces, except in an overset grid, where
-/// they stay whole) and the moving blocks renumbered onto their pieces. For an overset grid (`overset`) the uncut grid and the pieces' origins go
-/// into `dist`: the assembly keeps working on the uncut grid. Logs what it cut; leaves
-/// everything as it is when the blocks balance already.
+/// they stay whole) and the moving blocks renumbered onto their pieces. For an overset grid
+/// (`overset`) the uncut grid and the pieces' origins go into `dist`: the assembly keeps working on
+/// the uncut grid. Logs what it cut; leaves everything as it is when the blocks balance already.
 void cut_for_ranks(grid::Grid& grid, FlowSettings& settings, int ranks, Distribution& dist,
                    bool overset);
 /// A grid of one block (not overset) under mpirun: the block cut into one part per rank along

@@ -256,12 +256,9 @@ Grid split_grid(const Grid& grid, const std::vector<std::array<int, 3>>& parts,
             sub.add_patch(p);
             continue;
           }
-          Box own{};
-          own[uz(d)] = {at, at};
-          for (std::size_t q = 0; q < 2; ++q) {
-            const auto ut = uz(t[q]);
-            own[ut] = {lo[ut] + p.begin[q], lo[ut] + (p.end[q] < 0 ? n[ut] : p.end[q]) - 1};
-          }
+          // the piece's points in the uncut block
+          Box own = patch_range(sub, p);
+          for (std::size_t e = 0; e < 3; ++e) own[e] = {own[e][0] + lo[e], own[e][1] + lo[e]};
           add_interface_pieces(sub, op, own, lo, maps.at({bi, pi}), cuts[partner]);
         }
       }
