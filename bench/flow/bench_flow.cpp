@@ -7,7 +7,10 @@
 // work (point-steps).
 // The linear solvers' settings are those cases/cavity_re100.toml runs with: rtol 1e-6 for the
 // momentum and the pressure, the pressure's intermediate solves at the case file's default
-// rtol_intermediate 1e-3 (since 2026-12-25; before, every pressure solve went to 1e-6).
+// rtol_intermediate 1e-3 (since 2026-12-25; before, every pressure solve went to 1e-6). The three
+// momentum components are solved together (SharedMatrixSolver, FlowSettings' default since the
+// evening of 2026-12-25); PETSC_OPTIONS with any -momentum_x_ option selects PETSc's three KSP
+// solves instead, for comparison.
 // Counters: points, cavities per sample, outer iterations per step, pressure and momentum Krylov
 // iterations per outer iteration, processor microseconds per point and step (the figure to compare
 // across sizes), and each stage's wall-clock microseconds per point and step (us_<stage>).

@@ -191,14 +191,22 @@ const bool declared = [] {
                       .range(0.0, 1.0));
     }
     if (std::string(name) == "flow.momentum_solver") {
-      section.add(KeySpec::boolean("lag_preconditioner", true,
-                                   "with a fixed viscosity (no turbulence model), a step's outer "
-                                   "iterations after the first keep the first one's "
-                                   "preconditioner (its ILU factors) instead of factoring each "
-                                   "new matrix; a solve with kept factors that does not meet "
-                                   "rtol within 2n + 5 iterations (n: the most a solve took "
-                                   "with factors of its own matrix) is solved again with new "
-                                   "ones"));
+      section
+          .add(KeySpec::boolean("lag_preconditioner", true,
+                                "with a fixed viscosity (no turbulence model), a step's outer "
+                                "iterations after the first keep the first one's "
+                                "preconditioner (its ILU factors) instead of factoring each "
+                                "new matrix; a solve with kept factors that does not meet "
+                                "rtol within 2n + 5 iterations (n: the most a solve took "
+                                "with factors of its own matrix) is solved again with new "
+                                "ones"))
+          .add(KeySpec::boolean("fused", true,
+                                "where the three velocity components share one matrix (no "
+                                "symmetry patch) and ksp, pc are bcgs, bjacobi on one rank, "
+                                "solve them together: BiCGStab/ILU(0) for all three in one pass "
+                                "over the matrix and its factors (false: three PETSc KSP "
+                                "solves; PETSc options for momentum_x_, _y_ or _z_ also select "
+                                "those)"));
     }
     r.add(std::move(section));
   }
@@ -317,6 +325,7 @@ LinearSolverSettings solver_settings(const Section& s) {
   if (s.schema().find("rtol_intermediate")) out.rtol_intermediate = s.real("rtol_intermediate");
   if (s.schema().find("lag_preconditioner"))
     out.lag_preconditioner = s.boolean("lag_preconditioner");
+  if (s.schema().find("fused")) out.fused = s.boolean("fused");
   if (s.schema().find("amg_coarsening")) {
     out.amg_coarsening = s.string("amg_coarsening");
     out.amg_interpolation = s.string("amg_interpolation");

@@ -258,7 +258,8 @@ class FlowJob : public Job {
                     "rtol (of this run, when resumed)");
     ctx.summary.set(
         "linear_solves_broken_down", static_cast<double>(solves.breakdowns), "-",
-        "momentum and pressure solves that BiCGStab broke down in and GMRES took over (of "
+        "momentum and pressure solves that BiCGStab broke down in and another solve took over "
+        "(PETSc's GMRES, or for the three momentum components solved together PETSc's KSP; of "
         "this run, when resumed)");
     ctx.summary.set("preconditioners_rebuilt", static_cast<double>(solves.rebuilt), "-",
                     "momentum solves that failed with the kept preconditioner (lag_preconditioner) "

@@ -73,6 +73,12 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
+  if (!has_symmetry_ &&
+      SharedMatrixSolver::applies(settings_.momentum, geo_.layout(),
+                                  {"momentum_x_", "momentum_y_", "momentum_z_"})) {
+    shared_momentum_ = std::make_unique<SharedMatrixSolver>("momentum", settings_.momentum);
+    shared_momentum_->set_layout(geo_.layout());
+  }
   check_motions(any_moves && one_motion);
   if (has_symmetry_ && !settings_.motion.angular_velocity.isZero(0.0)) {
     throw Error("block '" + block_name_ +
@@ -286,30 +292,49 @@ LinearSolveCounts FlowSolver::linear_solve_counts() const {
   for (const auto& s : momentum_solvers_) {
     if (s) add(*s);
   }
+  if (shared_momentum_) {
+    counts.unconverged += shared_momentum_->unconverged();
+    counts.breakdowns += shared_momentum_->breakdowns();
+    counts.rebuilt += shared_momentum_->rebuilt();
+  }
   if (projection_) add(projection_->solver());
   return counts;
 }
 
 void FlowSolver::solve_momentum() {
-  std::vector<double> rhs, ax;
+  std::array<std::vector<double>, 3> rhs;
+  std::vector<double> ax;
   // `residual`: this rank's sum of squares; `measured`: the solvers' own, over every rank
   double residual = 0.0, measured = 0.0, scale = 0.0, reference = 0.0;
   report_.momentum_iterations = 0;
   if (variable_viscosity_) add_transposed_stress();
+  // A step's later outer iterations change the matrix little where the viscosity is fixed
+  // (only the convecting fluxes move): with lag_preconditioner they keep the first one's
+  // factorization, and the solve is held to rtol with the new matrix. An eddy viscosity
+  // changes the diffusion between outer iterations; on the SST foil's C-grid (cells of
+  // aspect ratio 10^4) the kept factors stalled BiCGStab.
+  const bool keep =
+      settings_.momentum.lag_preconditioner && report_.outer > 0 && !variable_viscosity_;
+  // the three components in one solve where they share the matrix (shared_momentum_)
+  const bool together = shared_momentum_ != nullptr;
   for (int c = 0; c < 3; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     ComponentState s{&u_old_[uc], &u_old2_[uc], &p_,
                      variable_viscosity_ ? &stress_source_[uc] : &total_source_[uc]};
     const bool same_matrix = c > 0 && !has_symmetry_;
-    momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs);
+    momentum_.assemble(inputs_, c, s, same_matrix ? nullptr : &rows_, rhs[uc]);
+    for (const double b : rhs[uc]) scale += b * b;
+    if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
+      // the reference: the residual of the last step's velocity
+      rows_.multiply(overset_.columns_of(u_old_[uc], extended_), ax);
+      for (std::size_t q = 0; q < ax.size(); ++q)
+        reference += (ax[q] - rhs[uc][q]) * (ax[q] - rhs[uc][q]);
+    }
+    if (together) {
+      if (c == 0) shared_momentum_->set_matrix(rows_, keep);
+      continue;
+    }
     LinearSolver& solver = same_matrix ? *momentum_solvers_[0] : *momentum_solvers_[uc];
-    // A step's later outer iterations change the matrix little where the viscosity is fixed
-    // (only the convecting fluxes move): with lag_preconditioner they keep the first one's
-    // factorization, and the solve is held to rtol with the new matrix. An eddy viscosity
-    // changes the diffusion between outer iterations; on the SST foil's C-grid (cells of
-    // aspect ratio 10^4) the kept factors stalled BiCGStab.
-    const bool keep =
-        settings_.momentum.lag_preconditioner && report_.outer > 0 && !variable_viscosity_;
     if (!same_matrix) solver.set_matrix(rows_, keep);
     // The residual of the velocity before the solve: the Krylov method's own initial residual
     // where it measures the true one (BiCGStab and GMRES as set up), else one product here.
@@ -317,17 +342,20 @@ void FlowSolver::solve_momentum() {
     if (!by_solver) {
       // over several ranks the overset rows' remote donors follow the stored points
       rows_.multiply(overset_.columns_of(u_[uc], extended_), ax);
-      for (std::size_t q = 0; q < rhs.size(); ++q) residual += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
+      for (std::size_t q = 0; q < ax.size(); ++q)
+        residual += (ax[q] - rhs[uc][q]) * (ax[q] - rhs[uc][q]);
     }
-    for (const double b : rhs) scale += b * b;
-    if (report_.outer == 0 && step_ > 0 && settings_.extrapolate) {
-      // the reference: the residual of the last step's velocity
-      rows_.multiply(overset_.columns_of(u_old_[uc], extended_), ax);
-      for (std::size_t q = 0; q < rhs.size(); ++q) reference += (ax[q] - rhs[q]) * (ax[q] - rhs[q]);
-    }
-    const auto r = solver.solve(rhs, u_[uc]);
+    const auto r = solver.solve(rhs[uc], u_[uc]);
     if (by_solver) measured += r.initial_residual * r.initial_residual;
     report_.momentum_iterations += r.iterations;
+  }
+  if (together) {
+    const auto results =
+        shared_momentum_->solve({&rhs[0], &rhs[1], &rhs[2]}, {&u_[0], &u_[1], &u_[2]});
+    for (const auto& r : results) {
+      measured += r.initial_residual * r.initial_residual;
+      report_.momentum_iterations += r.iterations;
+    }
   }
   residual = std::sqrt(geo_.layout().sum(residual) + measured);
   scale = std::sqrt(geo_.layout().sum(scale));

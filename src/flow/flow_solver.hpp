@@ -23,6 +23,7 @@
 #include "flow/momentum.hpp"
 #include "flow/overset_rows.hpp"
 #include "flow/projection.hpp"
+#include "flow/shared_matrix_solver.hpp"
 #include "io/checkpoint.hpp"
 #include "overset/lagged_assembler.hpp"
 
@@ -154,8 +155,11 @@ struct FlowSettings {
   /// A step's later outer iterations keep the first one's ILU factors (lag_preconditioner): on
   /// the 3D cavity the same iteration counts at 0.95 of the step's time at 1M points
   /// (docs/numerics.md, cost).
-  LinearSolverSettings momentum{
-      .ksp = "bcgs", .pc = "bjacobi", .max_iterations = 200, .lag_preconditioner = true};
+  LinearSolverSettings momentum{.ksp = "bcgs",
+                                .pc = "bjacobi",
+                                .max_iterations = 200,
+                                .lag_preconditioner = true,
+                                .fused = true};
   /// BoomerAMG with HMIS coarsening, ext+i interpolation and, on grids without overset rows,
   /// interpolation of at most 4 entries a row, the one-way smoother and on 3D
   /// grids lexicographic relaxation and aggressive coarsening on the finest level (two paths)
@@ -244,6 +248,8 @@ class FlowSolver {
   const overset::Connectivity& connectivity() const { return connectivity_; }
   const OversetRows& overset() const { return overset_; }
   LinearSolveCounts linear_solve_counts() const;
+  /// Whether the three momentum components are solved together (SharedMatrixSolver::applies).
+  bool momentum_components_together() const { return shared_momentum_ != nullptr; }
   /// The regions the grids' inner fringes enclose (each balanced by itself in the fringe mass
   /// balance and the conservative correction: one per body or better grid a grid surrounds).
   int fringe_regions() const;
@@ -409,6 +415,8 @@ class FlowSolver {
   std::unique_ptr<Projection> projection_;
   FringeRelaxation fringe_relax_;  ///< the closed faces' last fluxes (conservative overset)
   std::array<std::unique_ptr<LinearSolver>, 3> momentum_solvers_;
+  /// The three components in one solve, where they share a matrix (SharedMatrixSolver::applies)
+  std::unique_ptr<SharedMatrixSolver> shared_momentum_;
   std::array<std::vector<double>, 3> u_, u_old_, u_old2_, source_, total_source_, contra_;
   std::vector<double> p_old_;  ///< pressure at the last time level but one (extrapolation)
   /// Whether the last step's outer iterations met the tolerance: only then is its pressure

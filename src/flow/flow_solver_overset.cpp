@@ -168,6 +168,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
   if (!fill) {  // the caller sets the fields (set_initial) or has them consistent (restore)
     projection_->rebuild();
     for (auto& s : momentum_solvers_) s->reset();
+    if (shared_momentum_) shared_momentum_->reset();
     for (const auto& f : after_reassembly_) f();
     return;
   }
@@ -238,6 +239,7 @@ void FlowSolver::reassemble(double t, bool fill, std::optional<double> next_time
     auto timed = timers_.scope("overset assembly: of it, pressure matrix and new patterns");
     projection_->rebuild();
     for (auto& s : momentum_solvers_) s->reset();
+    if (shared_momentum_) shared_momentum_->reset();
   }
   auto timed = timers_.scope("overset assembly: of it, other parts (turbulence, wall distance)");
   for (const auto& f : after_reassembly_) f();

@@ -64,6 +64,21 @@ LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregu
   return settings;
 }
 
+bool petsc_options_given(const std::string& prefix) {
+  PetscSession::ensure();
+  char* all = nullptr;
+  petsc_check(PetscOptionsGetAll(nullptr, &all), "PetscOptionsGetAll");
+  const std::string options = all ? all : "";
+  PetscFree(all);
+  // the options as "-name value -name ...": an option's name follows a space or starts them
+  const std::string name = "-" + prefix;
+  for (std::size_t at = options.find(name); at != std::string::npos;
+       at = options.find(name, at + 1)) {
+    if (at == 0 || options[at - 1] == ' ') return true;
+  }
+  return false;
+}
+
 struct LinearSolver::Impl {
   Mat a = nullptr;
   Vec b = nullptr, x = nullptr;

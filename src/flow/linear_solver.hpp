@@ -26,6 +26,10 @@ struct LinearSolverSettings {
   /// The momentum equations: the outer iterations after a step's first keep its preconditioner
   /// (LinearSolver::set_matrix's keep_preconditioner) instead of factoring each new matrix.
   bool lag_preconditioner = false;
+  /// The momentum equations: where the three components share one matrix and ksp, pc are
+  /// bcgs, bjacobi on one rank, one SharedMatrixSolver solves them together (each reads the
+  /// matrix and its ILU(0) factors once for all three) in place of three PETSc KSP solves.
+  bool fused = false;
   /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: PETSc's
   /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence
   /// (relax_type_all over both smoother directions).
@@ -63,6 +67,10 @@ struct LinearSolverSettings {
 /// one takes 75, and aggressive coarsening breaks GMRES down; docs/numerics.md, cost).
 LinearSolverSettings with_amg_choices(LinearSolverSettings settings, bool irregular_rows,
                                       bool two_dimensional = false);
+
+/// Whether the PETSc options database holds an option for the solver of options prefix
+/// `prefix` (e.g. "momentum_x_": any option that starts "-momentum_x_").
+bool petsc_options_given(const std::string& prefix);
 
 /// A solve that failed (not one that ran out of iterations, which returns unconverged).
 class LinearSolveError : public NumericalError {

@@ -348,7 +348,7 @@ TEST(OversetFlow, LoopedReceptorsOfAThinOverlapStopWithADiagnostic) {
   // Thinner still (0.3 beyond the wall): the O-grid's outer fringe takes donor cells that hold
   // the background's hole fringe, whose receptors take the O-grid's points back, and where
   // two points coincide each is the other's donor with weight 1. The momentum rows are then
-  // singular and ILU meets a zero pivot in the first solve (a factor shift in PETSC_OPTIONS
+  // singular and ILU(0) meets a zero pivot in the first solve (a factor shift in PETSC_OPTIONS
   // would avoid it, and fail this test). Not repaired (turning every looped
   // receptor into an orphan was tried: the 0.4 overlap above then had 160 orphans and blew
   // up); the run stops with a diagnostic that names the cause and the remedy.
@@ -379,7 +379,10 @@ TEST(OversetFlow, LoopedReceptorsOfAThinOverlapStopWithADiagnostic) {
     FAIL() << "the singular rows were solved";
   } catch (const NumericalError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("DIVERGED_PC_FAILED"), std::string::npos) << what;
+    // PETSc's KSP names the reason; the three-component solver (SharedMatrixSolver) the pivot
+    EXPECT_TRUE(what.find("DIVERGED_PC_FAILED") != std::string::npos ||
+                what.find("the preconditioner failed: zero pivot") != std::string::npos)
+        << what;
     EXPECT_NE(what.find("at step 1"), std::string::npos) << what;
     EXPECT_NE(what.find("the overlap is too thin"), std::string::npos) << what;
     EXPECT_NE(what.find("overset/receptors.csv"), std::string::npos) << what;

@@ -573,9 +573,9 @@ TEST(FlowSolver, ReportedResidualsHoldTheOuterIterations) {
 // iteration at rtol 1e-14 stops short in both outer iterations of every step, and each shows
 // in the sum. The momentum solves of a step's second outer iteration keep the first one's
 // factors (lag_preconditioner), fall short in that one iteration and are rebuilt: once a step
-// where the three components share one solver (the x component's solve; y and z then find
-// factors of their own matrix), once a step for each where a symmetry plane gives every
-// component its own (a source in all three makes every solve a real one).
+// where the three components share one matrix (solved together, SharedMatrixSolver: one
+// rebuild for the three), once a step for each where a symmetry plane gives every component
+// its own (a source in all three makes every solve a real one).
 TEST(FlowSolver, LinearSolveCountsHoldTheMomentumAndThePressureSolves) {
   const auto counts = [](int momentum_limit, int pressure_limit, bool symmetry) {
     grid::Block block = channel({6, 17, 2});
