@@ -73,8 +73,10 @@ FlowSolver::FlowSolver(const grid::Grid& grid, std::vector<BoundaryCondition> co
   for (const auto& bc : bcs_.conditions()) {
     if (bc.kind == grid::BoundaryKind::Symmetry) has_symmetry_ = true;
   }
-  if (!has_symmetry_ &&
-      SharedMatrixSolver::applies(settings_.momentum, geo_.layout(),
+  // (over several ranks not with overset rows, whose remote donors are columns past the stored
+  // points)
+  if (!has_symmetry_ && (geo_.layout().ranks() == 1 || !has_overset_patches(grid)) &&
+      SharedMatrixSolver::applies(settings_.momentum,
                                   {"momentum_x_", "momentum_y_", "momentum_z_"})) {
     shared_momentum_ = std::make_unique<SharedMatrixSolver>("momentum", settings_.momentum);
     shared_momentum_->set_layout(geo_.layout());

@@ -287,4 +287,50 @@ void Layout::exchange(std::vector<double>& field) const {
   }
 }
 
+void Layout::exchange_unknowns(const double* values, std::size_t lanes,
+                               std::vector<double>& halo) const {
+  if (halo.size() < lanes * size_) {
+    throw Error(fmt::format("halo exchange: {} values for {} lanes of {} stored points",
+                            halo.size(), lanes, size_));
+  }
+  if (peers_.empty()) return;
+  std::vector<std::vector<double>> out(peers_.size()), in(peers_.size());
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * peers_.size());
+  constexpr int kTag = 4712;
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    in[i].resize(lanes * peers_[i].recv.size());
+    if (!in[i].empty()) {
+      requests.emplace_back();
+      MPI_Irecv(in[i].data(), static_cast<int>(in[i].size()), MPI_DOUBLE, peers_[i].rank, kTag,
+                comm_, &requests.back());
+    }
+  }
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    const Peer& peer = peers_[i];
+    out[i].resize(lanes * peer.send.size());
+    for (std::size_t k = 0; k < peer.send.size(); ++k) {
+      const long local = unknown_[peer.send[k]] - first_unknown_;
+      if (local < 0 || static_cast<std::size_t>(local) >= unknowns_) {
+        throw Error(
+            "halo exchange: a point sent to another rank is not one of this rank's unknowns");
+      }
+      for (std::size_t c = 0; c < lanes; ++c)
+        out[i][lanes * k + c] = values[lanes * static_cast<std::size_t>(local) + c];
+    }
+    if (!out[i].empty()) {
+      requests.emplace_back();
+      MPI_Isend(out[i].data(), static_cast<int>(out[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
+                &requests.back());
+    }
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    for (std::size_t k = 0; k < peers_[i].recv.size(); ++k) {
+      for (std::size_t c = 0; c < lanes; ++c)
+        halo[lanes * peers_[i].recv[k] + c] = in[i][lanes * k + c];
+    }
+  }
+}
+
 }  // namespace carena::flow

@@ -214,6 +214,11 @@ class Layout {
   bool has_copies() const { return !copies_.empty() || !peers_.empty(); }
   /// Sets every copy to its owner's value (the halo exchange).
   void exchange(std::vector<double>& field) const;
+  /// The halo exchange of values held per unknown (a linear solver's vectors): `values` holds
+  /// `lanes` numbers for each of this rank's unknowns, in their order, interleaved; `halo`
+  /// (lanes * size() numbers or more) receives at lanes q + c, for every stored point q that copies
+  /// a point of another rank, its owner's values. Other entries of `halo` are left as they are.
+  void exchange_unknowns(const double* values, std::size_t lanes, std::vector<double>& halo) const;
   /// Per stored point: 1 where another rank holds a copy of it (its value is sent in
   /// exchange()), else 0.
   std::vector<char> sent_to_other_ranks() const;

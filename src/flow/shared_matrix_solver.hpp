@@ -3,12 +3,13 @@
 // the components, so that each matrix product and each triangular solve reads the matrix and
 // its factors once for all three. Each component keeps its own scalars, its own convergence
 // test and its own iteration count: the answer is that of three separate solves with PETSc's
-// BiCGStab and block Jacobi/ILU(0) on one rank, to their tolerance (the rounding differs).
+// BiCGStab and block Jacobi/ILU(0) (ILU(0) of each rank's block), to their tolerance (the
+// rounding differs).
 //
 // PETSc runs its Krylov methods one right-hand side at a time (KSPMatSolve loops over the
 // columns for every method but HPDDM's, which Debian's PETSc lacks), so three solves read the
-// matrix and the factors three times (docs/numerics.md, Cost: the momentum stage at 0.65 to
-// 0.8 of its time with PETSc's three solves on the 3D cavity). PETSc stays what the system falls
+// matrix and the factors three times (docs/numerics.md, Cost: the momentum stage at 0.63 to
+// 0.74 of its time with PETSc's three solves on the 3D cavity). PETSc stays what the system falls
 // back to: a component whose recurrence breaks down is solved again by a LinearSolver from the same
 // initial guess (BiCGStab, then GMRES).
 #pragma once
@@ -36,16 +37,16 @@ class SharedMatrixSolver {
   SharedMatrixSolver(const SharedMatrixSolver&) = delete;
   SharedMatrixSolver& operator=(const SharedMatrixSolver&) = delete;
 
-  /// Whether this solver may stand in for the PETSc KSPs that `settings` set up on `layout`:
-  /// settings.fused, BiCGStab with block Jacobi (ILU(0) on each rank's block), one rank, and no
-  /// PETSc options for any of `prefixes` (such options address PETSc's solvers, e.g.
-  /// "momentum_x_").
-  static bool applies(const LinearSolverSettings& settings, const Layout& layout,
+  /// Whether this solver may stand in for the PETSc KSPs that `settings` set up: settings.fused,
+  /// BiCGStab with block Jacobi (ILU(0) on each rank's block), and no PETSc options for any of
+  /// `prefixes` (such options address PETSc's solvers, e.g. "momentum_x_").
+  static bool applies(const LinearSolverSettings& settings,
                       const std::vector<std::string>& prefixes);
 
   /// Rows and columns of the matrices are the layout's stored points (LinearSolver's
-  /// set_layout; one rank); call before the first set_matrix(). Without a layout every row is
-  /// an unknown.
+  /// set_layout): the rows of this rank's unknowns, columns of other ranks' points through the
+  /// layout's halo (no columns past the stored points: no remote overset donors). Call before
+  /// the first set_matrix(). Without a layout every row is an unknown.
   void set_layout(const Layout& layout) { layout_ = &layout; }
   /// As LinearSolver::set_matrix. `a` must outlive the next solve() (a component that breaks
   /// down is solved again with it).

@@ -137,7 +137,8 @@ TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
 }
 
 // The components stop each at its own tolerance: a zero right-hand side from a zero guess and a
-// guess that already solves its system take no iteration while the third converges as alone.
+// guess that already solves its system take no iteration while the third converges as it does
+// beside two others.
 TEST(SharedMatrixSolver, EachComponentStopsAtItsOwnTolerance) {
   const SparseRows a = convection_diffusion(10);
   const Problem pr(a.rows());
@@ -156,6 +157,10 @@ TEST(SharedMatrixSolver, EachComponentStopsAtItsOwnTolerance) {
   EXPECT_TRUE(std::all_of(y[0].begin(), y[0].end(), [](double v) { return v == 0.0; }));
   EXPECT_EQ(y[1], solved);
   EXPECT_LE(relative_residual(a, pr.b[1], y[2]), 1e-9);
+  // The zero component is left out of the passes (the other two packed side by side); each
+  // component's arithmetic is its own, so the third gives the bits of the same system solved
+  // with all three lanes in the passes.
+  EXPECT_EQ(y[2], solved);
 }
 
 // A zero right-hand side from a nonzero guess converges relative to its initial residual (PETSc's
@@ -286,27 +291,26 @@ TEST(SharedMatrixSolver, LimitsAndZeroPivotsAreReported) {
   }
 }
 
-// The solver stands in for PETSc's only where it is the same method on one rank and no PETSc
-// option addresses the solvers it replaces.
+// The solver stands in for PETSc's only where it is the same method and no PETSc option
+// addresses the solvers it replaces.
 TEST(SharedMatrixSolver, AppliesOnlyWhereItIsTheSameMethod) {
-  const Layout layout(grid::single_block_grid(make_box(BoxSpec{})));
   const std::vector<std::string> prefixes{"momentum_x_", "momentum_y_", "momentum_z_"};
   const LinearSolverSettings fused = FlowSettings{}.momentum;
-  EXPECT_TRUE(SharedMatrixSolver::applies(fused, layout, prefixes));
+  EXPECT_TRUE(SharedMatrixSolver::applies(fused, prefixes));
   LinearSolverSettings s = fused;
   s.fused = false;
-  EXPECT_FALSE(SharedMatrixSolver::applies(s, layout, prefixes));
+  EXPECT_FALSE(SharedMatrixSolver::applies(s, prefixes));
   s = fused;
   s.ksp = "gmres";
-  EXPECT_FALSE(SharedMatrixSolver::applies(s, layout, prefixes));
+  EXPECT_FALSE(SharedMatrixSolver::applies(s, prefixes));
   s = fused;
   s.pc = "jacobi";
-  EXPECT_FALSE(SharedMatrixSolver::applies(s, layout, prefixes));
+  EXPECT_FALSE(SharedMatrixSolver::applies(s, prefixes));
   ASSERT_EQ(PetscOptionsSetValue(nullptr, "-momentum_y_pc_factor_shift_type", "nonzero"), 0);
-  EXPECT_FALSE(SharedMatrixSolver::applies(fused, layout, prefixes));
-  EXPECT_TRUE(SharedMatrixSolver::applies(fused, layout, {"momentum_x_"}));
+  EXPECT_FALSE(SharedMatrixSolver::applies(fused, prefixes));
+  EXPECT_TRUE(SharedMatrixSolver::applies(fused, {"momentum_x_"}));
   ASSERT_EQ(PetscOptionsClearValue(nullptr, "-momentum_y_pc_factor_shift_type"), 0);
-  EXPECT_TRUE(SharedMatrixSolver::applies(fused, layout, prefixes));
+  EXPECT_TRUE(SharedMatrixSolver::applies(fused, prefixes));
 }
 
 // The flow solver with the three components solved together (the default) and with PETSc's

@@ -90,20 +90,37 @@ TEST(MpiFlow, CavityOnFourBlocksOverTheRanksMatchesOneProcess) {
     s.pressure_correctors = correctors;
     FlowSolver serial(one, test::cavity_conditions(), s);
     FlowSolver par(four, test::cavity_conditions(), s, over_world(four));
+    // and over the ranks with PETSc's three KSP solves in place of the three momentum
+    // components solved together (SharedMatrixSolver): the same block Jacobi/ILU(0) method
+    FlowSettings petsc = s;
+    petsc.momentum.fused = false;
+    FlowSolver apart(four, test::cavity_conditions(), petsc, over_world(four));
     EXPECT_LT(par.layout().unknowns(), serial.layout().unknowns());
+    EXPECT_TRUE(serial.momentum_components_together());
+    EXPECT_TRUE(par.momentum_components_together());
+    EXPECT_FALSE(apart.momentum_components_together());
     serial.set_initial({}, {}, 0.0);
     par.set_initial({}, {}, 0.0);
+    apart.set_initial({}, {}, 0.0);
     for (int k = 0; k < 5; ++k) {
       const auto rs = serial.step();
       const auto rp = par.step();
+      const auto ra = apart.step();
       EXPECT_EQ(rs.outer, rp.outer);
       EXPECT_NEAR(rs.momentum_residual, rp.momentum_residual, 1e-8);
+      EXPECT_EQ(ra.outer, rp.outer);
+      EXPECT_EQ(ra.momentum_iterations, rp.momentum_iterations);
+      EXPECT_NEAR(ra.momentum_residual, rp.momentum_residual, 1e-8);
     }
-    const auto d = difference(serial, par);
-    std::printf("cavity, 4 blocks over the ranks, %d corrector(s): du %.3e dp %.3e\n", correctors,
-                d[0], d[1]);
+    const auto d = difference(serial, par), da = difference(serial, apart);
+    std::printf(
+        "cavity, 4 blocks over the ranks, %d corrector(s): du %.3e dp %.3e (PETSc's momentum "
+        "solves over the ranks: du %.3e dp %.3e)\n",
+        correctors, d[0], d[1], da[0], da[1]);
     EXPECT_LT(d[0], 1e-9);
     EXPECT_LT(d[1], 1e-9);
+    EXPECT_LT(da[0], 1e-9);
+    EXPECT_LT(da[1], 1e-9);
   }
 }
 
