@@ -202,7 +202,8 @@ const bool declared = [] {
                                 "ones"))
           .add(KeySpec::boolean("fused", true,
                                 "where the three velocity components share one matrix (no "
-                                "symmetry patch) and ksp, pc are bcgs, bjacobi on one rank, "
+                                "symmetry patch) and ksp, pc are bcgs, bjacobi (over several "
+                                "ranks: no overset patches), "
                                 "solve them together: BiCGStab/ILU(0) for all three in one pass "
                                 "over the matrix and its factors (false: three PETSc KSP "
                                 "solves; PETSc options for momentum_x_, _y_ or _z_ also select "
