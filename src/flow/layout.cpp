@@ -251,6 +251,37 @@ std::vector<char> Layout::sent_to_other_ranks() const {
   return sent;
 }
 
+template <class Send, class Receive>
+void Layout::exchange_with_peers(std::size_t lanes, int tag, const Send& send,
+                                 const Receive& receive) const {
+  std::vector<std::vector<double>> out(peers_.size()), in(peers_.size());
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * peers_.size());
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    in[i].resize(lanes * peers_[i].recv.size());
+    if (!in[i].empty()) {
+      requests.emplace_back();
+      MPI_Irecv(in[i].data(), static_cast<int>(in[i].size()), MPI_DOUBLE, peers_[i].rank, tag,
+                comm_, &requests.back());
+    }
+  }
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    const Peer& peer = peers_[i];
+    out[i].resize(lanes * peer.send.size());
+    for (std::size_t k = 0; k < peer.send.size(); ++k) send(peer.send[k], &out[i][lanes * k]);
+    if (!out[i].empty()) {
+      requests.emplace_back();
+      MPI_Isend(out[i].data(), static_cast<int>(out[i].size()), MPI_DOUBLE, peer.rank, tag, comm_,
+                &requests.back());
+    }
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t i = 0; i < peers_.size(); ++i) {
+    for (std::size_t k = 0; k < peers_[i].recv.size(); ++k)
+      receive(peers_[i].recv[k], &in[i][lanes * k]);
+  }
+}
+
 void Layout::exchange(std::vector<double>& field) const {
   if (field.size() != size_) {
     throw Error(fmt::format("halo exchange: a field of {} values, the layout stores {}",
@@ -258,33 +289,9 @@ void Layout::exchange(std::vector<double>& field) const {
   }
   for (std::size_t q : copies_) field[q] = field[static_cast<std::size_t>(source_[q])];
   if (peers_.empty()) return;
-  std::vector<std::vector<double>> out(peers_.size()), in(peers_.size());
-  std::vector<MPI_Request> requests;
-  requests.reserve(2 * peers_.size());
-  constexpr int kTag = 4711;
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    const Peer& peer = peers_[i];
-    in[i].resize(peer.recv.size());
-    if (!in[i].empty()) {
-      requests.emplace_back();
-      MPI_Irecv(in[i].data(), static_cast<int>(in[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
-                &requests.back());
-    }
-  }
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    const Peer& peer = peers_[i];
-    out[i].resize(peer.send.size());
-    for (std::size_t k = 0; k < peer.send.size(); ++k) out[i][k] = field[peer.send[k]];
-    if (!out[i].empty()) {
-      requests.emplace_back();
-      MPI_Isend(out[i].data(), static_cast<int>(out[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
-                &requests.back());
-    }
-  }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    for (std::size_t k = 0; k < peers_[i].recv.size(); ++k) field[peers_[i].recv[k]] = in[i][k];
-  }
+  exchange_with_peers(
+      1, 4711, [&](std::size_t q, double* out) { *out = field[q]; },
+      [&](std::size_t q, const double* in) { field[q] = *in; });
 }
 
 void Layout::exchange_unknowns(const double* values, std::size_t lanes,
@@ -294,43 +301,17 @@ void Layout::exchange_unknowns(const double* values, std::size_t lanes,
                             halo.size(), lanes, size_));
   }
   if (peers_.empty()) return;
-  std::vector<std::vector<double>> out(peers_.size()), in(peers_.size());
-  std::vector<MPI_Request> requests;
-  requests.reserve(2 * peers_.size());
-  constexpr int kTag = 4712;
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    in[i].resize(lanes * peers_[i].recv.size());
-    if (!in[i].empty()) {
-      requests.emplace_back();
-      MPI_Irecv(in[i].data(), static_cast<int>(in[i].size()), MPI_DOUBLE, peers_[i].rank, kTag,
-                comm_, &requests.back());
-    }
-  }
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    const Peer& peer = peers_[i];
-    out[i].resize(lanes * peer.send.size());
-    for (std::size_t k = 0; k < peer.send.size(); ++k) {
-      const long local = unknown_[peer.send[k]] - first_unknown_;
-      if (local < 0 || static_cast<std::size_t>(local) >= unknowns_) {
-        throw Error(
-            "halo exchange: a point sent to another rank is not one of this rank's unknowns");
-      }
-      for (std::size_t c = 0; c < lanes; ++c)
-        out[i][lanes * k + c] = values[lanes * static_cast<std::size_t>(local) + c];
-    }
-    if (!out[i].empty()) {
-      requests.emplace_back();
-      MPI_Isend(out[i].data(), static_cast<int>(out[i].size()), MPI_DOUBLE, peer.rank, kTag, comm_,
-                &requests.back());
-    }
-  }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  for (std::size_t i = 0; i < peers_.size(); ++i) {
-    for (std::size_t k = 0; k < peers_[i].recv.size(); ++k) {
-      for (std::size_t c = 0; c < lanes; ++c)
-        halo[lanes * peers_[i].recv[k] + c] = in[i][lanes * k + c];
-    }
-  }
+  exchange_with_peers(
+      lanes, 4712,
+      [&](std::size_t q, double* out) {
+        const long local = unknown_[q] - first_unknown_;
+        if (local < 0 || static_cast<std::size_t>(local) >= unknowns_) {
+          throw Error(
+              "halo exchange: a point sent to another rank is not one of this rank's unknowns");
+        }
+        std::copy_n(values + lanes * static_cast<std::size_t>(local), lanes, out);
+      },
+      [&](std::size_t q, const double* in) { std::copy_n(in, lanes, halo.data() + lanes * q); });
 }
 
 }  // namespace carena::flow

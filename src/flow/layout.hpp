@@ -250,6 +250,11 @@ class Layout {
   }
   void add_box(const grid::Block& block, const std::array<int, 3>& lo,
                const std::array<int, 3>& hi);
+  /// The exchange with the other ranks, `lanes` numbers a point: send(q, out) writes those of
+  /// sent point q, receive(q, in) takes those of received copy q (layout.cpp only).
+  template <class Send, class Receive>
+  void exchange_with_peers(std::size_t lanes, int tag, const Send& send,
+                           const Receive& receive) const;
   std::vector<Box> boxes_;
   std::size_t size_ = 0;
   std::vector<char> real_, owned_, pinched_;

@@ -27,8 +27,9 @@ struct LinearSolverSettings {
   /// (LinearSolver::set_matrix's keep_preconditioner) instead of factoring each new matrix.
   bool lag_preconditioner = false;
   /// The momentum equations: where the three components share one matrix and ksp, pc are
-  /// bcgs, bjacobi (over several ranks: without overset rows), one SharedMatrixSolver solves them together (each reads the
-  /// matrix and its ILU(0) factors once for all three) in place of three PETSc KSP solves.
+  /// bcgs, bjacobi (over several ranks: without overset rows), one SharedMatrixSolver solves them
+  /// together (each reads the matrix and its ILU(0) factors once for all three) in place of three
+  /// PETSc KSP solves.
   bool fused = false;
   /// BoomerAMG coarsening and interpolation (pc = hypre, hypre = boomeramg); empty: PETSc's
   /// defaults. PETSc options given on the command line or in PETSC_OPTIONS take precedence
