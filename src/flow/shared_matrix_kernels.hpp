@@ -18,12 +18,12 @@ namespace carena::flow {
 
 namespace shared_matrix {
 
-constexpr auto L = static_cast<std::size_t>(SharedMatrixSolver::lanes);
+inline constexpr auto L = static_cast<std::size_t>(SharedMatrixSolver::lanes);
 /// PETSc's zero-pivot test of a factorization without a shift: |pivot| <= zero_pivot, PCFactor's
 /// default of 100 machine epsilons.
-constexpr double zero_pivot = 2.220446049250313e-14;
+inline constexpr double zero_pivot = 2.220446049250313e-14;
 /// PETSc's default divergence tolerance (relative, as LinearSolver's test takes it).
-constexpr double divergence = 1e5;
+inline constexpr double divergence = 1e5;
 
 /// Where a component's recurrence stands. Exhausted: at its iteration limit short of the
 /// tolerance; Diverged: its residual grew 1e5 times over or turned non-finite with kept factors
@@ -109,7 +109,9 @@ struct SharedMatrixSolver::Impl {
   template <std::size_t K>
   void product(const double* xv, double* y, const double* w1, std::array<double, K>* d1,
                std::array<double, K>* d2, std::array<double, K>* d3) const {
-    const bool ghosts = !gcol.empty();
+    // over several ranks always (the exchange pairs each rank with its peers, whether or not
+    // its own rows read their values)
+    const bool ghosts = !halo.empty();
     if (ghosts) layout->exchange_unknowns(xv, K, halo);
     for (std::size_t i = 0; i < n; ++i) {
       std::array<double, K> sum{};

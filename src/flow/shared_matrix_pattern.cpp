@@ -18,7 +18,7 @@ using shared_matrix::zero_pivot;
 
 void SharedMatrixSolver::set_matrix(const SparseRows& m, bool keep_preconditioner) {
   Impl& s = *impl_;
-  const bool first = s.n == 0;
+  const bool first = s.pattern_ptr.empty();  // (a rank may hold no unknowns)
   if (!first && (m.ptr() != s.pattern_ptr || m.cols() != s.pattern_cols)) {
     throw Error("linear solver '" + name_ + "': the matrix pattern changed");
   }
@@ -92,7 +92,7 @@ void SharedMatrixSolver::set_matrix(const SparseRows& m, bool keep_preconditione
     }
     s.val.assign(s.col.size(), 0.0);
     s.gval.assign(s.gcol.size(), 0.0);
-    s.halo.assign(s.gcol.empty() ? 0 : L * m.rows(), 0.0);
+    s.halo.assign(layout_ && layout_->ranks() > 1 ? L * m.rows() : 0, 0.0);
     s.layout = layout_;
     // the factors' pattern: L left of the diagonal, U right of it
     s.diag.assign(n, -1);
@@ -141,7 +141,8 @@ void SharedMatrixSolver::factor() {
   Impl& s = *impl_;
   s.factored = false;  // until every row is done (a zero pivot leaves none)
   s.work = s.val;
-  // The first bad pivot: 1 not finite, 2 zero (its row and value); every rank learns the worst
+  std::fill(s.marker.begin(), s.marker.end(), -1);  // (a failed factorization leaves a row's)
+  // The first bad pivot: 1 zero, 2 not finite (its row and value); every rank learns the worst
   // before any throws (each factors its own block).
   int bad = 0;
   std::size_t bad_row = 0;
@@ -163,7 +164,7 @@ void SharedMatrixSolver::factor() {
     }
     const double pivot = s.work[d];
     if (!std::isfinite(pivot) || std::abs(pivot) <= zero_pivot) {
-      bad = std::isfinite(pivot) ? 2 : 1;
+      bad = std::isfinite(pivot) ? 1 : 2;
       bad_row = i;
       bad_pivot = pivot;
       break;
@@ -179,9 +180,9 @@ void SharedMatrixSolver::factor() {
   if (layout_ && layout_->ranks() > 1) {
     MPI_Allreduce(&bad, &worst, 1, MPI_INT, MPI_MAX, layout_->comm());
   }
-  if (worst == 1) {
+  if (worst == 2) {
     throw LinearSolveError(
-        bad == 1 ? fmt::format("linear solver '{}' diverged (the pivot of row {} of the ILU(0) "
+        bad == 2 ? fmt::format("linear solver '{}' diverged (the pivot of row {} of the ILU(0) "
                                "factorization is not finite)",
                                name_, bad_row)
                  : fmt::format("linear solver '{}' diverged (a pivot of another rank's ILU(0) "
@@ -189,9 +190,9 @@ void SharedMatrixSolver::factor() {
                                name_),
         false);
   }
-  if (worst == 2) {
+  if (worst == 1) {
     throw LinearSolveError(
-        bad == 2 ? fmt::format("linear solver '{}' diverged (the preconditioner failed: zero "
+        bad == 1 ? fmt::format("linear solver '{}' diverged (the preconditioner failed: zero "
                                "pivot {:g} in row {} of the ILU(0) factorization)",
                                name_, bad_pivot, bad_row)
                  : fmt::format("linear solver '{}' diverged (the preconditioner failed: zero "

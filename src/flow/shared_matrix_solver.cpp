@@ -32,7 +32,7 @@ std::array<LinearSolveResult, SharedMatrixSolver::lanes> SharedMatrixSolver::sol
     const std::array<const std::vector<double>*, lanes>& b,
     const std::array<std::vector<double>*, lanes>& x, bool intermediate) {
   Impl& s = *impl_;
-  if (s.n == 0 || s.last == nullptr) throw Error("linear solver '" + name_ + "': no matrix");
+  if (s.last == nullptr) throw Error("linear solver '" + name_ + "': no matrix");
   const double rtol = intermediate && settings_.rtol_intermediate > 0.0
                           ? settings_.rtol_intermediate
                           : settings_.rtol;
