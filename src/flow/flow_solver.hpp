@@ -417,6 +417,7 @@ class FlowSolver {
   std::array<std::unique_ptr<LinearSolver>, 3> momentum_solvers_;
   /// The three components in one solve, where they share a matrix (SharedMatrixSolver::applies)
   std::unique_ptr<SharedMatrixSolver> shared_momentum_;
+  std::array<std::vector<double>, 3> momentum_rhs_;  ///< solve_momentum's right-hand sides
   std::array<std::vector<double>, 3> u_, u_old_, u_old2_, source_, total_source_, contra_;
   std::vector<double> p_old_;  ///< pressure at the last time level but one (extrapolation)
   /// Whether the last step's outer iterations met the tolerance: only then is its pressure

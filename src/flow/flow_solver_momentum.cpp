@@ -61,7 +61,9 @@ LinearSolveCounts FlowSolver::linear_solve_counts() const {
 }
 
 void FlowSolver::solve_momentum() {
-  std::array<std::vector<double>, 3> rhs;
+  // (kept between calls: three n-sized right-hand sides allocated and freed each outer iteration
+  // would fault their pages in anew)
+  auto& rhs = momentum_rhs_;
   std::vector<double> ax;
   // `residual`: this rank's sum of squares; `measured`: the solvers' own, over every rank
   double residual = 0.0, measured = 0.0, scale = 0.0, reference = 0.0;
