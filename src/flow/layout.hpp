@@ -77,6 +77,8 @@ class Layout {
   /// Number of a block's own stored planes in each direction (halo planes not counted).
   int n(int b, int d) const { return box(b).n[static_cast<std::size_t>(d)]; }
   bool periodic(int b, int d) const { return box(b).periodic[static_cast<std::size_t>(d)]; }
+  /// The step in storage between neighbours of block b in direction d (within its box).
+  std::size_t stride(int b, int d) const { return box(b).stride[static_cast<std::size_t>(d)]; }
   /// A periodic direction with one stored plane (a one-cell-thick 2D grid): every difference
   /// across it is zero, so the stencils skip it (the terms would cancel to round-off).
   bool flat(int b, int d) const {

@@ -65,6 +65,15 @@ Projection::Projection(const Geometry& geometry, const BoundaryMap& boundaries,
     }
     balance_area_ = lay.sum(balance_area_);
   }
+  for (int b = 0; b < lay.blocks(); ++b) {
+    for (int d = 0; d < 3; ++d) {
+      auto& ring = upper_ring_[uz(d)];
+      ring.resize(std::max(ring.size(), lay.stride(b, d)));
+      for (int l = 0; l < 3; ++l) {
+        if (l != d && !geo_.orthogonal(b, d, l)) cross_terms_ = true;
+      }
+    }
+  }
   find_closed_loops();
   label_fringe_regions();
   build_matrix();
@@ -242,19 +251,22 @@ void Projection::nodal_terms(const std::array<std::vector<double>, 3>& u,
   const Layout& lay = geo_.layout();
   const std::size_t n = lay.size();
   for (int d = 0; d < 3; ++d) {
-    central_[uz(d)].resize(n);
+    // (without cross metrics only the nodal gradients read the central differences: not kept)
+    if (cross_terms_) central_[uz(d)].resize(n);
     flux_at_[uz(d)].resize(n);
     grad_at_[uz(d)].resize(n);
   }
   for (std::size_t q = 0; q < n; ++q) {
     const auto ijk = lay.ijk(q);
+    std::array<double, 3> central{};
     for (int l = 0; l < 3; ++l) {
       double c = 0.0;  // zero in a flat direction and where a side is missing
       if (!lay.flat(ijk.block, l)) {
         const long up = lay.neighbour(ijk, l, 1), dn = lay.neighbour(ijk, l, -1);
         if (up >= 0 && dn >= 0) c = 0.5 * (p[uz(up)] - p[uz(dn)]);
       }
-      central_[uz(l)][q] = c;
+      central[uz(l)] = c;
+      if (cross_terms_) central_[uz(l)][q] = c;
     }
     const bool gradient = !(bcs_.is_boundary(q) ||
                             (bcs_.replaced(q) && bcs_.overset()->role(q) == OversetRole::Hole));
@@ -264,7 +276,7 @@ void Projection::nodal_terms(const std::array<std::vector<double>, 3>& u,
       if (gradient) {
         for (int l = 0; l < 3; ++l) {
           if (l != d && geo_.orthogonal(ijk.block, d, l)) continue;  // (it would add zeros)
-          g += geo_.g(d, l)[q] * central_[uz(l)][q];
+          g += geo_.g(d, l)[q] * central[uz(l)];
         }
       }
       grad_at_[uz(d)][q] = g;
@@ -314,7 +326,6 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
   const Differences& central = central_;
   const auto& flux_at = flux_at_;
   const auto& grad_at = grad_at_;
-  for (auto& f : upper_) f.resize(n);
   std::vector<double> div(n, 0.0);
   // Per region an inner fringe encloses (label_fringe_regions; summed over the ranks): the net
   // outward flux through its faces, its through-flow (half the sum of the faces' absolute
@@ -338,16 +349,19 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
       if (lay.flat(ijk.block, d)) continue;  // its two faces carry the same flux
       const auto& f = flux_at[uz(d)];
       const auto& g = grad_at[uz(d)];
-      auto& upper = upper_[uz(d)];
+      auto& upper = upper_ring_[uz(d)];
+      const std::size_t ring = upper.size();
       for (int s = -1; s <= 1; s += 2) {
         const auto m = uz(lay.neighbour(ijk, d, s));
-        if (s < 0 && m < q && lay.owned(m) && bcs_.solved(m)) {
+        if (s < 0 && m < q && q - m <= ring && lay.owned(m) && bcs_.solved(m)) {
           // The face below q was met at m, earlier in this loop (an owned point that precedes
-          // q; a direction that wraps round a periodic block steps to a later one), as m's face
+          // q, one step of its block back: a copy across an interface is not owned, and a
+          // direction that wraps round a periodic block steps to a later one), as m's face
           // above it: two solved points, so an interior face from either side, and the same
           // expression with the operands of its sums swapped and p[q] - p[m] negated, hence
-          // the same value to the last bit.
-          div[q] -= upper[m];
+          // the same value to the last bit. The points since m are fewer than the ring's
+          // entries, so none has overwritten m's.
+          div[q] -= upper[m % ring];
           continue;
         }
         const double mean = 0.5 * (f[q] + f[m]);
@@ -413,7 +427,7 @@ std::vector<double> Projection::divergence(const std::array<std::vector<double>,
             break;
         }
         div[q] += static_cast<double>(s) * flux;
-        if (s > 0 && kind == Face::Interior) upper[q] = flux;
+        if (s > 0 && kind == Face::Interior) upper[q % ring] = flux;
         if (bcs_.replaced(m) && bcs_.overset()->inner(m) && region_[m] >= 0) {
           const auto b = static_cast<std::size_t>(region_[m]);
           net[b] += static_cast<double>(s) * flux;

@@ -187,10 +187,16 @@ class Projection {
   bool neumann_only_ = false;  ///< no boundary fixes the pressure (on any rank)
   double balance_area_ = 0.0;  ///< sum |b^d| of the points balance_outflow() shifts
   /// divergence()'s work arrays, kept between calls (their size is the layout's): nodal_terms()
-  /// fills the first three; upper_[d][q] holds the flux through the interior face between q and
-  /// q + e_d as computed at q, which q + e_d takes up in the same call where it is a solved
-  /// point that q precedes (other entries may be stale: never read).
-  mutable Differences central_, flux_at_, grad_at_, upper_;
+  /// fills them (central_ only where some block has a cross metric: cross_terms_).
+  mutable Differences central_, flux_at_, grad_at_;
+  /// Per direction d, a ring of upper_ring_[d].size() entries (the longest step in d of any
+  /// block, Layout::stride): entry q % size holds the flux through the interior face between q
+  /// and q + e_d as computed at q, which q + e_d takes up in the same call where it is a solved
+  /// point that q precedes (no later point overwrites it first; other entries may be stale:
+  /// never read). A ring, not a value per point: the faces are taken up at most a block plane
+  /// later, so it stays in cache where a full array would stream through memory.
+  mutable Differences upper_ring_;
+  bool cross_terms_ = false;  ///< some block has a cross metric g^{dl} (d != l) not zero
 };
 
 }  // namespace carena::flow

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,11 +52,23 @@ struct SharedMatrixSolver::Impl {
   mutable std::vector<double> halo;  ///< the other ranks' values, by stored point (product())
   /// SparseRows entry -> its place: k >= 0 in val, -2 - k in gval, -1 dropped
   std::vector<int> place;
+  bool one_to_one = false;                     ///< each place in val and gval is one entry's
   std::vector<int> pattern_ptr, pattern_cols;  ///< the SparseRows pattern it was built from
   // ILU(0) on the matrix's pattern: L (unit diagonal) and U (off the diagonal) apart, so that
   // each sweep reads only its own factor; the inverse pivots.
-  std::vector<int> lptr, lcol, uptr, ucol;
+  std::vector<int> lptr, uptr;
   std::vector<double> lval, uval, inv_pivot, work;
+  // Each row's columns by its shape: the offsets col - i of its entries (ascending, the
+  // diagonal at `diag`), shared by every row with the same ones (on a structured block all but
+  // the rows near its faces share one). The products and sweeps read a shape number a row, not
+  // a column an entry: on the 3D cavity's 13 entries a row, 4 bytes against 52 for each pass over
+  // the matrix, and about a fifth of what a pass over the matrix and its vectors moves.
+  struct Shape {
+    int begin = 0, size = 0, diag = 0;  ///< its offsets, their number, the diagonal's place
+  };
+  std::vector<Shape> shapes;
+  std::vector<int> offsets;
+  std::vector<std::uint32_t> shape_of;  ///< per row
   std::vector<int> marker;
   bool factored = false;  ///< factors exist (for this matrix unless kept)
   bool kept = false;      ///< the factors are those of an earlier matrix
@@ -86,9 +99,13 @@ struct SharedMatrixSolver::Impl {
         store[q] = w;
         y[uk] = w;
       }
-      for (int e2 = lptr[i]; e2 < lptr[i + 1]; ++e2) {
-        const double l = lval[static_cast<std::size_t>(e2)];
-        const double* yj = out + K * static_cast<std::size_t>(lcol[static_cast<std::size_t>(e2)]);
+      const Shape& shape = shapes[shape_of[i]];
+      const int* off = offsets.data() + shape.begin;
+      const double* lv = lval.data() + lptr[i];
+      const double* oi = out + K * i;
+      for (int j = 0; j < shape.diag; ++j) {
+        const double l = lv[j];
+        const double* yj = oi + static_cast<long>(K) * off[j];
         for (std::size_t k = 0; k < K; ++k) y[k] -= l * yj[k];
       }
       for (std::size_t k = 0; k < K; ++k) out[K * i + k] = y[k];
@@ -96,9 +113,13 @@ struct SharedMatrixSolver::Impl {
     for (std::size_t i = n; i-- > 0;) {
       std::array<double, K> y{};
       for (std::size_t k = 0; k < K; ++k) y[k] = out[K * i + k];
-      for (int e2 = uptr[i]; e2 < uptr[i + 1]; ++e2) {
-        const double u = uval[static_cast<std::size_t>(e2)];
-        const double* xj = out + K * static_cast<std::size_t>(ucol[static_cast<std::size_t>(e2)]);
+      const Shape& shape = shapes[shape_of[i]];
+      const int* off = offsets.data() + shape.begin;
+      const double* uv = uval.data() + uptr[i];  // (U's first entry: the diagonal's next)
+      const double* oi = out + K * i;
+      for (int j = shape.diag + 1; j < shape.size; ++j) {
+        const double u = uv[j - shape.diag - 1];
+        const double* xj = oi + static_cast<long>(K) * off[j];
         for (std::size_t k = 0; k < K; ++k) y[k] -= u * xj[k];
       }
       for (std::size_t k = 0; k < K; ++k) out[K * i + k] = y[k] * inv_pivot[i];
@@ -115,9 +136,13 @@ struct SharedMatrixSolver::Impl {
     if (ghosts) layout->exchange_unknowns(xv, K, halo);
     for (std::size_t i = 0; i < n; ++i) {
       std::array<double, K> sum{};
-      for (int e = ptr[i]; e < ptr[i + 1]; ++e) {
-        const double a = val[static_cast<std::size_t>(e)];
-        const double* xj = xv + K * static_cast<std::size_t>(col[static_cast<std::size_t>(e)]);
+      const Shape& shape = shapes[shape_of[i]];
+      const int* off = offsets.data() + shape.begin;
+      const double* av = val.data() + ptr[i];
+      const double* xi = xv + K * i;
+      for (int e = 0; e < shape.size; ++e) {
+        const double a = av[e];
+        const double* xj = xi + static_cast<long>(K) * off[e];
         for (std::size_t k = 0; k < K; ++k) sum[k] += a * xj[k];
       }
       if (ghosts) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <numeric>
 #include <utility>
 
@@ -92,30 +94,52 @@ void SharedMatrixSolver::set_matrix(const SparseRows& m, bool keep_preconditione
     }
     s.val.assign(s.col.size(), 0.0);
     s.gval.assign(s.gcol.size(), 0.0);
+    // every place taken by exactly one entry (no two columns that stand for one unknown in a
+    // row): the values are then copied in one pass, without the pass that zeroes them first
+    {
+      std::vector<int> hits(s.col.size() + s.gcol.size(), 0);
+      for (const int at : s.place) {
+        if (at >= 0) ++hits[static_cast<std::size_t>(at)];
+        if (at <= -2) ++hits[s.col.size() + static_cast<std::size_t>(-2 - at)];
+      }
+      s.one_to_one = std::all_of(hits.begin(), hits.end(), [](int h) { return h == 1; });
+    }
     s.halo.assign(layout_ && layout_->ranks() > 1 ? L * m.rows() : 0, 0.0);
     s.layout = layout_;
-    // the factors' pattern: L left of the diagonal, U right of it
+    // the factors' pattern: L left of the diagonal, U right of it; the rows' shapes
     s.diag.assign(n, -1);
     s.lptr.assign(n + 1, 0);
     s.uptr.assign(n + 1, 0);
-    s.lcol.clear();
-    s.ucol.clear();
+    s.shapes.clear();
+    s.offsets.clear();
+    s.shape_of.assign(n, 0);
+    std::map<std::vector<int>, std::uint32_t> known;
+    std::vector<int> offset;
     for (std::size_t i = 0; i < n; ++i) {
+      offset.clear();
       for (int e = s.ptr[i]; e < s.ptr[i + 1]; ++e) {
         const auto c = static_cast<std::size_t>(s.col[static_cast<std::size_t>(e)]);
-        if (c < i) s.lcol.push_back(static_cast<int>(c));
         if (c == i) s.diag[i] = e;
-        if (c > i) s.ucol.push_back(static_cast<int>(c));
+        offset.push_back(static_cast<int>(static_cast<long>(c) - static_cast<long>(i)));
       }
       if (s.diag[i] < 0) {
         throw Error("linear solver '" + name_ + "': row " + std::to_string(i) +
                     " has no diagonal entry (ILU(0) needs one)");
       }
-      s.lptr[i + 1] = static_cast<int>(s.lcol.size());
-      s.uptr[i + 1] = static_cast<int>(s.ucol.size());
+      const int at_diag = s.diag[i] - s.ptr[i];
+      s.lptr[i + 1] = s.lptr[i] + at_diag;
+      s.uptr[i + 1] = s.uptr[i] + static_cast<int>(offset.size()) - at_diag - 1;
+      const auto [it, added] =
+          known.try_emplace(offset, static_cast<std::uint32_t>(s.shapes.size()));
+      if (added) {
+        s.shapes.push_back(
+            {static_cast<int>(s.offsets.size()), static_cast<int>(offset.size()), at_diag});
+        s.offsets.insert(s.offsets.end(), offset.begin(), offset.end());
+      }
+      s.shape_of[i] = it->second;
     }
-    s.lval.assign(s.lcol.size(), 0.0);
-    s.uval.assign(s.ucol.size(), 0.0);
+    s.lval.assign(static_cast<std::size_t>(s.lptr[n]), 0.0);
+    s.uval.assign(static_cast<std::size_t>(s.uptr[n]), 0.0);
     s.inv_pivot.assign(n, 0.0);
     s.marker.assign(n, -1);
     for (auto* w : {&s.b, &s.x, &s.x0, &s.r, &s.rhat, &s.p, &s.phat, &s.v, &s.s, &s.shat, &s.t})
@@ -124,12 +148,20 @@ void SharedMatrixSolver::set_matrix(const SparseRows& m, bool keep_preconditione
     s.pattern_cols = m.cols();
     s.n = n;  // (last: a pattern that failed above is not taken for the solver's)
   }
-  std::fill(s.val.begin(), s.val.end(), 0.0);
-  std::fill(s.gval.begin(), s.gval.end(), 0.0);
-  for (std::size_t k = 0; k < s.place.size(); ++k) {
-    const int at = s.place[k];
-    if (at >= 0) s.val[static_cast<std::size_t>(at)] += m.values()[k];
-    if (at <= -2) s.gval[static_cast<std::size_t>(-2 - at)] += m.values()[k];
+  if (s.one_to_one) {
+    for (std::size_t k = 0; k < s.place.size(); ++k) {
+      const int at = s.place[k];
+      if (at >= 0) s.val[static_cast<std::size_t>(at)] = m.values()[k];
+      if (at <= -2) s.gval[static_cast<std::size_t>(-2 - at)] = m.values()[k];
+    }
+  } else {
+    std::fill(s.val.begin(), s.val.end(), 0.0);
+    std::fill(s.gval.begin(), s.gval.end(), 0.0);
+    for (std::size_t k = 0; k < s.place.size(); ++k) {
+      const int at = s.place[k];
+      if (at >= 0) s.val[static_cast<std::size_t>(at)] += m.values()[k];
+      if (at <= -2) s.gval[static_cast<std::size_t>(-2 - at)] += m.values()[k];
+    }
   }
   s.last = &m;
   const bool keep = keep_preconditioner && s.factored;
