@@ -136,6 +136,59 @@ TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
   EXPECT_EQ(shared.breakdowns(), 0);
 }
 
+// Rows of irregular shapes (the solver reads each row's columns as offsets it shares with rows
+// of the same shape: on a structured block nearly all rows share a few): the convection-diffusion
+// rows of a 12^3 block, and on every third interior row two further couplings at scattered
+// columns, as overset interpolation rows have, below and above the diagonal, so that hundreds
+// of rows each have a shape of their own and the L and U sweeps both meet them. Against PETSc
+// on the same matrix as in the test above: the same iteration counts, answers within 1e-8 of
+// the solution's size (met by orders of magnitude), the true residual within the tolerance.
+TEST(SharedMatrixSolver, RowsOfManyShapesAreSolvedAsPetscSolvesThem) {
+  const SparseRows base = convection_diffusion(12);
+  const auto n = static_cast<long>(base.rows());
+  SparseRows a(base.rows());
+  long irregular = 0;
+  for (long r = 0; r < n; ++r) {
+    a.begin_row(static_cast<std::size_t>(r));
+    const auto ur = static_cast<std::size_t>(r);
+    for (int e = base.ptr()[ur]; e < base.ptr()[ur + 1]; ++e) {
+      const auto ue = static_cast<std::size_t>(e);
+      a.add(base.cols()[ue], base.values()[ue]);
+    }
+    if (base.ptr()[ur + 1] - base.ptr()[ur] > 1 && r % 3 == 0) {
+      a.add((r * 7919 + 11) % n, -0.3);
+      a.add((r * 104729 + 5) % n, 0.2);
+      a.add(r, 1.0);  // (kept diagonally dominant)
+      ++irregular;
+    }
+  }
+  a.finish();
+  ASSERT_GE(irregular, 300);
+  const Problem pr(a.rows());
+  SharedMatrixSolver shared("shared", bicgstab(1e-10));
+  shared.set_matrix(a);
+  std::array<std::vector<double>, L> x = pr.x0;
+  const auto results = shared.solve({&pr.b[0], &pr.b[1], &pr.b[2]}, {&x[0], &x[1], &x[2]});
+  for (std::size_t c = 0; c < L; ++c) {
+    SCOPED_TRACE(c);
+    LinearSolver petsc("petsc", bicgstab(1e-10));
+    petsc.set_matrix(a);
+    std::vector<double> y = pr.x0[c];
+    const LinearSolveResult r = petsc.solve(pr.b[c], y);
+    ASSERT_TRUE(r.converged);
+    EXPECT_TRUE(results[c].converged);
+    EXPECT_GT(r.iterations, 3);
+    EXPECT_EQ(results[c].iterations, r.iterations);
+    EXPECT_LE(relative_residual(a, pr.b[c], x[c]), 1e-10);
+    double diff = 0.0, size = 0.0;
+    for (std::size_t q = 0; q < y.size(); ++q) {
+      diff = std::max(diff, std::abs(x[c][q] - y[q]));
+      size = std::max(size, std::abs(y[q]));
+    }
+    EXPECT_LT(diff, 1e-8 * size);
+  }
+}
+
 // The components stop each at its own tolerance: a zero right-hand side from a zero guess and a
 // guess that already solves its system take no iteration while the third converges as it does
 // beside two others.
