@@ -12,20 +12,27 @@ void SparseRows::reset(std::size_t rows, std::size_t columns) {
   cols_.clear();
   values_.clear();
   current_ = 0;
+  appended_ = false;
 }
 
 void SparseRows::begin_row(std::size_t r) {
   if (r < current_ || r >= rows()) throw Error("SparseRows: rows out of order");
   for (std::size_t q = current_ + 1; q <= r; ++q) ptr_[q] = static_cast<int>(cols_.size());
-  for (auto q = static_cast<std::size_t>(ptr_[current_]); q < cols_.size(); ++q) {
+  const std::size_t indexed = appended_ ? indexed_end_ : cols_.size();
+  for (auto q = static_cast<std::size_t>(ptr_[current_]); q < indexed; ++q) {
     where_[static_cast<std::size_t>(cols_[q])] = -1;
   }
+  appended_ = false;
   current_ = r;
   ptr_[r] = static_cast<int>(cols_.size());
 }
 
 void SparseRows::negative_column() {
   throw Error("SparseRows: negative column");
+}
+
+void SparseRows::mixed_use() {
+  throw Error("SparseRows: add() after append() in one row");
 }
 
 void SparseRows::finish() {

@@ -43,6 +43,54 @@ Stencil upwind(ConvectionScheme scheme, int room_up, int room_down, int from) {
   }
   return s;
 }
+/// add_convection_diffusion() for a point at least three points inside its block in every
+/// direction that is not flat, second-order upwind, no cross metric in its block, whose row so
+/// far holds only its diagonal: every stencil reaches only the block's own points, one stride
+/// a step, and the columns of the directions are distinct, so they are appended (SparseRows::
+/// append) rather than looked up. The entries, their order in the row and the order in which
+/// each one's terms are summed are those of the general code below, so the matrix is the same
+/// to the bit. False (nothing added) where it does not apply.
+bool add_deep_row(const Geometry& geometry, ConvectionScheme scheme,
+                  const std::array<std::vector<double>, 3>& contravariant,
+                  const std::vector<double>& gamma, std::size_t n, const Ijk& p, RowSink& a) {
+  if (scheme != ConvectionScheme::SecondOrderUpwind || a.rows == nullptr) return false;
+  const Layout& lay = geometry.layout();
+  for (int j = 0; j < 3; ++j) {
+    if (lay.flat(p.block, j)) continue;
+    const int own = p[static_cast<std::size_t>(j)];
+    if (own < 3 || lay.n(p.block, j) - 1 - own < 3) return false;
+    for (int l = 0; l < 3; ++l) {
+      if (l != j && !lay.flat(p.block, l) && !geometry.orthogonal(p.block, j, l)) return false;
+    }
+  }
+  SparseRows& rows = *a.rows;
+  const long diagonal = rows.find(static_cast<long>(n));
+  if (diagonal < 0 || rows.row_size() != 1) return false;
+  const double jinv = 1.0 / geometry.jacobian()[n];
+  const auto at = static_cast<long>(n);
+  for (int j = 0; j < 3; ++j) {
+    if (lay.flat(p.block, j)) continue;
+    const auto stride = static_cast<long>(lay.stride(p.block, j));
+    const double u = contravariant[static_cast<std::size_t>(j)][n];
+    const double below = std::max(u, 0.0), above = std::min(u, 0.0);
+    const auto& gjj = geometry.g(j, j);
+    const auto up = static_cast<std::size_t>(at + stride),
+               dn = static_cast<std::size_t>(at - stride);
+    const double fp = 0.5 * (gamma[n] * gjj[n] + gamma[up] * gjj[up]);
+    const double fm = 0.5 * (gamma[n] * gjj[n] + gamma[dn] * gjj[dn]);
+    // The general code's order: the upwind stencil from below (-2, -1, 0), from above (+2, +1,
+    // 0), then the diffusion (+1, -1, 0); each entry the sum of its terms in that order.
+    rows.entry(diagonal) += below * 1.5;
+    rows.entry(diagonal) += above * -1.5;
+    rows.entry(diagonal) += jinv * (fp + fm);
+    rows.append(at - 2 * stride, below * 0.5);
+    rows.append(at - stride, below * -2.0 + -jinv * fm);
+    rows.append(at + 2 * stride, above * -0.5);
+    rows.append(at + stride, above * 2.0 + -jinv * fp);
+  }
+  return true;
+}
+
 }  // namespace
 
 void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
@@ -50,6 +98,7 @@ void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
                               const std::vector<double>& diffusivity, std::size_t n, RowSink& a) {
   const Layout& lay = geometry.layout();
   const auto p = lay.ijk(n);
+  if (add_deep_row(geometry, scheme, contravariant, diffusivity, n, p, a)) return;
   const double jinv = 1.0 / geometry.jacobian()[n];
   const auto& gamma = diffusivity;
   for (int j = 0; j < 3; ++j) {

@@ -8,7 +8,7 @@ endif()
 carena_add_gtest(test_flow LABELS unit SOURCES test_geometry.cpp test_solver_unit.cpp mms_solution.cpp
   test_scalar_positivity.cpp
   test_wall_loads.cpp test_open_boundaries.cpp test_moving_grid.cpp test_multiblock.cpp
-  test_overset_flow.cpp test_frame_motion.cpp test_shared_matrix_solver.cpp
+  test_overset_flow.cpp test_frame_motion.cpp test_shared_matrix_solver.cpp test_sparse_rows.cpp
   PARTS core grid parallel io forces overset motion flow ENVIRONMENT ${_flow_env})
 carena_add_gtest(test_flow_mms LABELS validation SOURCES test_mms.cpp mms_solution.cpp
   PARTS core grid parallel io forces overset motion flow TIMEOUT 900 COST 13)

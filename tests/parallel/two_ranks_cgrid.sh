@@ -9,6 +9,7 @@
 # usage: two_ranks_cgrid.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
+mkdir -p "$(dirname "$out")"  # (the logs beside it: a first test run alone finds no folder)
 common=(--overwrite --set grid.foil.side_points=65 --set grid.foil.nj=49
   --set grid.foil.wake_points=25 --set grid.foil.first_spacing=4e-6 --set flow.t_end=0.1
   --set flow.forces.interval=1 --set flow.max_outer=4 --set flow.outer_tolerance=1e-10

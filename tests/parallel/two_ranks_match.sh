@@ -12,6 +12,7 @@
 # usage: two_ranks_match.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
+mkdir -p "$(dirname "$out")"  # (the logs beside it: a first test run alone finds no folder)
 common=(--overwrite --set flow.t_end=2 --set "flow.grid.points=[33, 33, 2]"
   --set flow.momentum_solver.rtol=1e-12 --set flow.pressure_solver.rtol=1e-12
   --set flow.pressure_solver.rtol_intermediate=0)

@@ -12,6 +12,7 @@
 # usage: two_ranks_overset.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
+mkdir -p "$(dirname "$out")"  # (the logs beside it: a first test run alone finds no folder)
 common=(--overwrite --set flow.t_end=0.3 --set flow.max_outer=6 --set flow.outer_tolerance=1e-10
   --set flow.momentum_solver.rtol=1e-13 --set flow.pressure_solver.rtol=1e-13
   --set flow.pressure_solver.rtol_intermediate=0)

@@ -10,6 +10,7 @@
 # usage: two_ranks_sst.sh CARENA MPIEXEC CASE_FILE OUTPUT_FOLDER [as-is]
 set -euo pipefail
 carena=$1 mpiexec=$2 case_file=$3 out=$4
+mkdir -p "$(dirname "$out")"  # (the logs beside it: a first test run alone finds no folder)
 grid=(--set grid.plate.level=3)
 if [ "${5:-}" = as-is ]; then grid=(); fi
 common=(--overwrite "${grid[@]}" --set flow.t_end=0.5 --set flow.steady_tolerance=0
