@@ -151,8 +151,9 @@ void SharedMatrixSolver::set_matrix(const SparseRows& m, bool keep_preconditione
   if (s.one_to_one) {
     for (std::size_t k = 0; k < s.place.size(); ++k) {
       const int at = s.place[k];
-      if (at >= 0) s.val[static_cast<std::size_t>(at)] = m.values()[k];
-      if (at <= -2) s.gval[static_cast<std::size_t>(-2 - at)] = m.values()[k];
+      // (0 + v, as the summing copy makes it: a -0 entry becomes +0 both ways)
+      if (at >= 0) s.val[static_cast<std::size_t>(at)] = 0.0 + m.values()[k];
+      if (at <= -2) s.gval[static_cast<std::size_t>(-2 - at)] = 0.0 + m.values()[k];
     }
   } else {
     std::fill(s.val.begin(), s.val.end(), 0.0);

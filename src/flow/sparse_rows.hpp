@@ -31,6 +31,7 @@ class SparseRows {
   /// The place (in values()) of the current row's entry at column `col` if add() made it, else
   /// -1; entry() is its value (a place, not a pointer: append() may move the values).
   long find(long col) const {
+    if (col < 0 || static_cast<std::size_t>(col) >= where_.size()) return -1;
     const int at = where_[static_cast<std::size_t>(col)];
     return at >= ptr_[current_] && static_cast<std::size_t>(at) < cols_.size() &&
                    cols_[static_cast<std::size_t>(at)] == col

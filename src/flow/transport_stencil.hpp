@@ -31,7 +31,9 @@ struct RowSink {
 };
 
 /// Adds the entries of interior point n: `contravariant` holds U^j / J per point, `diffusivity`
-/// Gamma per point.
+/// Gamma per point. The row's last entries: where the row so far holds only n's diagonal and n
+/// lies three points inside its block (second-order upwind, no cross metric), they are
+/// appended (SparseRows::append), after which the row takes no add().
 void add_convection_diffusion(const Geometry& geometry, ConvectionScheme scheme,
                               const std::array<std::vector<double>, 3>& contravariant,
                               const std::vector<double>& diffusivity, std::size_t n, RowSink& a);

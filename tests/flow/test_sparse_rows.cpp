@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <tuple>
 #include <vector>
 
 #include "core/error.hpp"
@@ -43,12 +44,14 @@ TEST(SparseRows, AppendedEntriesStayOutOfTheIndexAndRowsDoNotMixTheTwo) {
   EXPECT_EQ(a.values(), (std::vector<double>{1.5, 3.0, 4.0, 6.0, 6.0, 7.0}));
 }
 
-// On a uniform box with a uniform flow (components of both signs, so that both upwind stencils
-// carry weight) and a uniform viscosity, every interior point's row is the same stencil. A point
-// three or more points inside in every direction takes the deep path (appended entries); one two
-// points in from the imin face takes the general code (neighbour by neighbour, entries looked
-// up) with the same second-order stencils. Their rows must agree entry by entry, in the same
-// order, to the bit, once shifted by the two points' distance.
+// On a uniform box (uniform metrics) with a flow whose components have both signs (both upwind
+// stencils carry weight) and a viscosity that varies in j and k and alternates in i, the points
+// (2, 4, 4) and (4, 4, 4) see the same values around them. The second, three or more points
+// inside in every direction, takes the deep path (appended entries: the row then refuses add());
+// the first, two points in from the imin face, takes the general code (neighbour by neighbour,
+// entries looked up) with the same second-order stencils. Their rows must agree entry by entry,
+// in the same order, to the bit, once shifted by the two points' distance (the viscosity's
+// gradient in j and k tells the faces above a point from those below it).
 TEST(TransportStencil, DeepRowsAreTheGeneralCodesRows) {
   BoxSpec box;
   box.points = {9, 9, 9};
@@ -60,7 +63,13 @@ TEST(TransportStencil, DeepRowsAreTheGeneralCodesRows) {
   const std::size_t n = layout.size();
   std::array<std::vector<double>, 3> contravariant{
       std::vector<double>(n, 0.7), std::vector<double>(n, -0.4), std::vector<double>(n, 0.25)};
-  const std::vector<double> nu(n, 0.03);
+  std::vector<double> nu(n);
+  for (int k = 0; k < 9; ++k) {
+    for (int j = 0; j < 9; ++j) {
+      for (int i = 0; i < 9; ++i)
+        nu[layout.index(0, i, j, k)] = 0.03 + 0.01 * (i % 2) + 0.002 * j + 0.003 * k;
+    }
+  }
   const auto row = [&](int i, int j, int k) {
     const std::size_t q = layout.index(0, i, j, k);
     SparseRows a(n);
@@ -69,6 +78,12 @@ TEST(TransportStencil, DeepRowsAreTheGeneralCodesRows) {
     RowSink sink{&a};
     add_convection_diffusion(geometry, ConvectionScheme::SecondOrderUpwind, contravariant, nu, q,
                              sink);
+    bool appended = false;  // (the deep path's rows take no add())
+    try {
+      a.add(static_cast<long>(q), 0.0);
+    } catch (const Error&) {
+      appended = true;
+    }
     a.finish();
     std::vector<long> cols;
     for (int e = a.ptr()[q]; e < a.ptr()[q + 1]; ++e) {
@@ -76,12 +91,15 @@ TEST(TransportStencil, DeepRowsAreTheGeneralCodesRows) {
     }
     const std::vector<double> values(a.values().begin() + a.ptr()[q],
                                      a.values().begin() + a.ptr()[q + 1]);
-    return std::pair{cols, values};
+    return std::tuple{cols, values, appended};
   };
-  const auto deep = row(4, 4, 4), general = row(2, 4, 4);
-  EXPECT_EQ(deep.first.size(), 13U);  // the diagonal and four neighbours in each direction
-  EXPECT_EQ(deep.first, general.first);
-  EXPECT_EQ(deep.second, general.second);
+  const auto [deep_cols, deep_values, deep_appended] = row(4, 4, 4);
+  const auto [cols, values, appended] = row(2, 4, 4);
+  EXPECT_TRUE(deep_appended);
+  EXPECT_FALSE(appended);
+  EXPECT_EQ(deep_cols.size(), 13U);  // the diagonal and four neighbours in each direction
+  EXPECT_EQ(deep_cols, cols);
+  EXPECT_EQ(deep_values, values);
 }
 
 }  // namespace
