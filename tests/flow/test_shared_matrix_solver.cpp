@@ -96,14 +96,9 @@ struct Problem {
   }
 };
 
-// Each component converges as PETSc's BiCGStab with block Jacobi/ILU(0) on one process does:
-// the same iteration count and the same iterates but for rounding (the same recurrence and
-// factors, the sums in another order), hence answers that agree far below what the tolerance
-// alone would bound (rtol 1e-10 bounds the error by cond(A) 1e-10; required: 1e-8 of the
-// solution's size, met by orders of magnitude), the true residual within the tolerance, and
-// the initial residual the guess's true one.
-TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
-  const SparseRows a = convection_diffusion(14);
+/// The three components of Problem on `a` solved together and each by PETSc, compared as
+/// SolvesEachComponentAsPetscsBiCGStabWithIluDoes says.
+void expect_solved_as_petsc(const SparseRows& a) {
   const Problem pr(a.rows());
   SharedMatrixSolver shared("shared", bicgstab(1e-10));
   shared.set_matrix(a);
@@ -136,13 +131,22 @@ TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
   EXPECT_EQ(shared.breakdowns(), 0);
 }
 
+// Each component converges as PETSc's BiCGStab with block Jacobi/ILU(0) on one process does:
+// the same iteration count and the same iterates but for rounding (the same recurrence and
+// factors, the sums in another order), hence answers that agree far below what the tolerance
+// alone would bound (rtol 1e-10 bounds the error by cond(A) 1e-10; required: 1e-8 of the
+// solution's size, met by orders of magnitude), the true residual within the tolerance, and
+// the initial residual the guess's true one.
+TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
+  expect_solved_as_petsc(convection_diffusion(14));
+}
+
 // Rows of irregular shapes (the solver reads each row's columns as offsets it shares with rows
 // of the same shape: on a structured block nearly all rows share a few): the convection-diffusion
 // rows of a 12^3 block, and on every third interior row two further couplings at scattered
 // columns, as overset interpolation rows have, below and above the diagonal, so that hundreds
-// of rows each have a shape of their own and the L and U sweeps both meet them. Against PETSc
-// on the same matrix as in the test above: the same iteration counts, answers within 1e-8 of
-// the solution's size (met by orders of magnitude), the true residual within the tolerance.
+// of rows each have a shape of their own and the L and U sweeps both meet them. Compared with
+// PETSc as in the test above.
 TEST(SharedMatrixSolver, RowsOfManyShapesAreSolvedAsPetscSolvesThem) {
   const SparseRows base = convection_diffusion(12);
   const auto n = static_cast<long>(base.rows());
@@ -164,29 +168,7 @@ TEST(SharedMatrixSolver, RowsOfManyShapesAreSolvedAsPetscSolvesThem) {
   }
   a.finish();
   ASSERT_GE(irregular, 300);
-  const Problem pr(a.rows());
-  SharedMatrixSolver shared("shared", bicgstab(1e-10));
-  shared.set_matrix(a);
-  std::array<std::vector<double>, L> x = pr.x0;
-  const auto results = shared.solve({&pr.b[0], &pr.b[1], &pr.b[2]}, {&x[0], &x[1], &x[2]});
-  for (std::size_t c = 0; c < L; ++c) {
-    SCOPED_TRACE(c);
-    LinearSolver petsc("petsc", bicgstab(1e-10));
-    petsc.set_matrix(a);
-    std::vector<double> y = pr.x0[c];
-    const LinearSolveResult r = petsc.solve(pr.b[c], y);
-    ASSERT_TRUE(r.converged);
-    EXPECT_TRUE(results[c].converged);
-    EXPECT_GT(r.iterations, 3);
-    EXPECT_EQ(results[c].iterations, r.iterations);
-    EXPECT_LE(relative_residual(a, pr.b[c], x[c]), 1e-10);
-    double diff = 0.0, size = 0.0;
-    for (std::size_t q = 0; q < y.size(); ++q) {
-      diff = std::max(diff, std::abs(x[c][q] - y[q]));
-      size = std::max(size, std::abs(y[q]));
-    }
-    EXPECT_LT(diff, 1e-8 * size);
-  }
+  expect_solved_as_petsc(a);
 }
 
 // The components stop each at its own tolerance: a zero right-hand side from a zero guess and a
