@@ -138,7 +138,7 @@ void expect_solved_as_petsc(const SparseRows& a) {
 // solution's size, met by orders of magnitude), the true residual within the tolerance, and
 // the initial residual the guess's true one.
 TEST(SharedMatrixSolver, SolvesEachComponentAsPetscsBiCGStabWithIluDoes) {
-  expect_solved_as_petsc(convection_diffusion(14));
+  ASSERT_NO_FATAL_FAILURE(expect_solved_as_petsc(convection_diffusion(14)));
 }
 
 // Rows of irregular shapes (the solver reads each row's columns as offsets it shares with rows
@@ -168,7 +168,7 @@ TEST(SharedMatrixSolver, RowsOfManyShapesAreSolvedAsPetscSolvesThem) {
   }
   a.finish();
   ASSERT_GE(irregular, 300);
-  expect_solved_as_petsc(a);
+  ASSERT_NO_FATAL_FAILURE(expect_solved_as_petsc(a));
 }
 
 // The components stop each at its own tolerance: a zero right-hand side from a zero guess and a
